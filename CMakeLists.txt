@@ -40,8 +40,10 @@ target_include_directories(skidpad PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_options(skidpad PRIVATE ${SKIDPAD_WARNINGS})
-target_compile_definitions(skidpad PUBLIC
-  SKIDPAD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# Only the model loader needs the source tree (its fallback for relative model paths); keeping
+# the definition off every other file lets their objects be shared between checkouts (ccache).
+set_source_files_properties(src/mujoco/model_io.cpp PROPERTIES
+  COMPILE_DEFINITIONS SKIDPAD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(skidpad
   PUBLIC Eigen3::Eigen mujoco::mujoco
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PNG::PNG

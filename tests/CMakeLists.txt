@@ -7,7 +7,7 @@ function(skidpad_test name)
   target_compile_options(${name} PRIVATE ${SKIDPAD_WARNINGS})
   target_link_libraries(${name} PRIVATE skidpad GTest::gtest GTest::gtest_main PNG::PNG)
   target_compile_definitions(${name} PRIVATE
-    SKIDPAD_BINARY="$<TARGET_FILE:skidpad_cli>")
+    SKIDPAD_BINARY="$<TARGET_FILE:skidpad_cli>" SKIDPAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} skidpad_cli)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
