@@ -30,10 +30,11 @@ endif()
 
 # The library: one folder a layer. core/ and control/ are plain C++ and Eigen (no MuJoCo);
 # plant/ holds the plant interface and the paper's plant; mujoco/ and render/ are the only
-# users of <mujoco/mujoco.h>; app/ is scenarios, runs, metrics, figures and sweeps.
+# users of <mujoco/mujoco.h>; app/ is one run (scenario, log, metrics, figure); study/ is
+# what runs many (sweeps, merge, compare).
 file(GLOB SKIDPAD_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/control/*.cpp src/plant/*.cpp src/mujoco/*.cpp src/render/*.cpp
-  src/app/*.cpp)
+  src/app/*.cpp src/study/*.cpp)
 add_library(skidpad ${SKIDPAD_SOURCES})
 add_library(skidpad::skidpad ALIAS skidpad)
 target_include_directories(skidpad PUBLIC

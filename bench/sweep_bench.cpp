@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "skidpad/app/sweep.hpp"
+#include "skidpad/study/sweep.hpp"
 
 namespace {
 

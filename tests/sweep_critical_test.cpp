@@ -1,5 +1,5 @@
 // mu* on the grid, and the bisection that refines it.
-#include "skidpad/app/sweep_critical.hpp"
+#include "skidpad/study/sweep_critical.hpp"
 
 #include <gtest/gtest.h>
 

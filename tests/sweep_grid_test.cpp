@@ -1,5 +1,5 @@
 // Value lists, --vary, shards and the grid's numbering.
-#include "skidpad/app/sweep_grid.hpp"
+#include "skidpad/study/sweep_grid.hpp"
 
 #include <gtest/gtest.h>
 

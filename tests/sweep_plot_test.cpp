@@ -1,6 +1,6 @@
 // The sweep's gnuplot scripts carry their data and marks, and real gnuplot draws them into
 // PNGs that libpng decodes.
-#include "skidpad/app/sweep_plot.hpp"
+#include "skidpad/study/sweep_plot.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 // A sweep row: its status from real runs by the stated rules, exact round trips through
 // rows.jsonl, and results.csv's text.
-#include "skidpad/app/sweep_row.hpp"
+#include "skidpad/study/sweep_row.hpp"
 
 #include <gtest/gtest.h>
 

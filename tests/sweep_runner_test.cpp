@@ -1,6 +1,6 @@
 // Worker processes: every job's result arrives whatever the number of workers; a crash or
 // an exception in one job is reported and the others go on; no worker outlives run_jobs.
-#include "skidpad/app/sweep_runner.hpp"
+#include "skidpad/study/sweep_runner.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

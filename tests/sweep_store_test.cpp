@@ -1,6 +1,6 @@
 // The sweep directory: resumes the same sweep, refuses another (unless forced, and then
 // touches only its own files), drops a line cut short by a kill, and locks out a second sweep.
-#include "skidpad/app/sweep_store.hpp"
+#include "skidpad/study/sweep_store.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

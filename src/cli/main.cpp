@@ -7,12 +7,12 @@
 #include <optional>
 #include <unistd.h>
 
-#include "skidpad/app/compare.hpp"
+#include "skidpad/study/compare.hpp"
 #include "skidpad/app/output_dir.hpp"
 #include "skidpad/app/run_output.hpp"
 #include "skidpad/app/scenario_io.hpp"
-#include "skidpad/app/sweep.hpp"
-#include "skidpad/app/sweep_store.hpp"
+#include "skidpad/study/sweep.hpp"
+#include "skidpad/study/sweep_store.hpp"
 #include "skidpad/render/frame_writer.hpp"
 #include "skidpad/render/run_recorder.hpp"
 
@@ -155,7 +155,7 @@ int render_frames_command(const RenderFramesOptions& o) {
   return ok;
 }
 
-// ---- sweep and merge (issue 5): parsing here, the work in app/sweep.hpp ----------------
+// ---- sweep and merge (issue 5): parsing here, the work in study/sweep.hpp ----------------
 
 struct SweepCommands {
   CLI::App* sweep = nullptr;
@@ -224,7 +224,7 @@ int sweep_command(const SweepCommands& c) {
 
 // ---- end of sweep and merge ----------------------------------------------------------------
 
-// ---- compare (issue 6): parsing here, the work in app/compare.hpp ------------------------
+// ---- compare (issue 6): parsing here, the work in study/compare.hpp ------------------------
 
 struct CompareCommand {
   CLI::App* cmd = nullptr;

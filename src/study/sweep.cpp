@@ -1,4 +1,4 @@
-#include "skidpad/app/sweep.hpp"
+#include "skidpad/study/sweep.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,13 +13,13 @@
 #include "skidpad/app/figure.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/scenario_io.hpp"
-#include "skidpad/app/sweep_critical.hpp"
-#include "skidpad/app/sweep_grid.hpp"
-#include "skidpad/app/sweep_plot.hpp"
+#include "skidpad/study/sweep_critical.hpp"
+#include "skidpad/study/sweep_grid.hpp"
+#include "skidpad/study/sweep_plot.hpp"
 #include "skidpad/app/progress.hpp"
-#include "skidpad/app/sweep_row.hpp"
-#include "skidpad/app/sweep_runner.hpp"
-#include "skidpad/app/sweep_store.hpp"
+#include "skidpad/study/sweep_row.hpp"
+#include "skidpad/study/sweep_runner.hpp"
+#include "skidpad/study/sweep_store.hpp"
 
 namespace skidpad {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "skidpad/app/compare.hpp"
+#include "skidpad/study/compare.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "skidpad/app/sweep_row.hpp"
+#include "skidpad/study/sweep_row.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "skidpad/app/metrics.hpp"
 #include "skidpad/app/scenario_io.hpp"
-#include "skidpad/app/sweep_grid.hpp"
+#include "skidpad/study/sweep_grid.hpp"
 
 namespace skidpad {
 namespace {

@@ -14,7 +14,7 @@
 #include <tuple>
 #include <vector>
 
-#include "skidpad/app/sweep_row.hpp"
+#include "skidpad/study/sweep_row.hpp"
 
 namespace skidpad {
 

@@ -1,4 +1,4 @@
-#include "skidpad/app/sweep_store.hpp"
+#include "skidpad/study/sweep_store.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

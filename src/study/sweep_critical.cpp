@@ -1,4 +1,4 @@
-#include "skidpad/app/sweep_critical.hpp"
+#include "skidpad/study/sweep_critical.hpp"
 
 #include <algorithm>
 

@@ -1,10 +1,10 @@
-#include "skidpad/app/sweep_plot.hpp"
+#include "skidpad/study/sweep_plot.hpp"
 
 #include <cstdio>
 #include <set>
 #include <sstream>
 
-#include "skidpad/app/sweep_grid.hpp"
+#include "skidpad/study/sweep_grid.hpp"
 
 namespace skidpad {
 namespace {

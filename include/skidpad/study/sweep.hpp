@@ -1,11 +1,11 @@
 #pragma once
 // Friction-sensitivity sweeps. Every combination of the frictions (--mu), the controllers
 // and the other varied keys runs on the MuJoCo plant in its own worker process; each
-// finished run is one row (app/sweep_row.hpp). A sweep directory resumes where it stopped
-// (app/sweep_store.hpp); a sharded sweep runs one deterministic slice of the grid and
+// finished run is one row (study/sweep_row.hpp). A sweep directory resumes where it stopped
+// (study/sweep_store.hpp); a sharded sweep runs one deterministic slice of the grid and
 // `merge_sweeps` joins the slices. Per group (a controller and the other varied values) the
 // critical friction mu* is found on the grid and refined by bisection
-// (app/sweep_critical.hpp); shards skip that step and the merge performs it.
+// (study/sweep_critical.hpp); shards skip that step and the merge performs it.
 //
 // Files in the directory: sweep.json, rows.jsonl, results.csv, results.json, and for a
 // whole sweep sweep.gp/sweep.png and slip.gp/slip.png. results.* depend only on the

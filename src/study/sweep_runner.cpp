@@ -1,4 +1,4 @@
-#include "skidpad/app/sweep_runner.hpp"
+#include "skidpad/study/sweep_runner.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

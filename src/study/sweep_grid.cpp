@@ -1,4 +1,4 @@
-#include "skidpad/app/sweep_grid.hpp"
+#include "skidpad/study/sweep_grid.hpp"
 
 #include <algorithm>
 #include <charconv>
