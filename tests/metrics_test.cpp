@@ -62,5 +62,64 @@ TEST(HighFrequencyPower, CutOffMustLieBelowNyquist) {
   EXPECT_EQ(high_frequency_power({1.0, 2.0}, kTe, 5.0), 0.0);
 }
 
+// A log with the run's base columns, all zero, sampled at kTe for `duration` [s], with
+// `fill(column name, t)` giving the values of the columns it knows.
+template <class Fill>
+RunLog synthetic_log(double duration, Fill fill) {
+  const std::vector<std::string> columns = {
+      "t_s", "x_err_m", "y_err_m", "theta_err_rad", "vx_err_mps", "vy_err_mps", "vtheta_err_mps",
+      "s1_mps", "s2_mps", "ds1_mps2", "ds2_mps2", "w1_tilde_mps3", "w2_tilde_mps3",
+      "tau_left_Nm", "tau_right_Nm", "omega_left_radps", "omega_right_radps"};
+  RunLog log(columns);
+  std::vector<double> row(columns.size());
+  for (long k = 0; k <= std::lround(duration / kTe); ++k) {
+    const double t = static_cast<double>(k) * kTe;
+    for (std::size_t c = 0; c < columns.size(); ++c) row[c] = c ? fill(columns[c], k) : t;
+    log.append(row);
+  }
+  return log;
+}
+
+// The online metrics on a log whose answers are known by hand.
+TEST(MetricsAccumulator, KnownErrorsSwitchingAndEnergy) {
+  RunResult run;
+  run.log = synthetic_log(10.0, [](const std::string& c, long k) {
+    if (c == "x_err_m") return k < 200 ? 1.0 : 0.0;                // out of the ball until 2 s
+    if (c == "w1_tilde_mps3") return k % 2 ? 1.0 : -1.0;           // switching every sample
+    if (c == "tau_left_Nm" || c == "tau_right_Nm") return 2.0;     // [N m]
+    if (c == "omega_left_radps" || c == "omega_right_radps") return 3.0;  // [rad/s]
+    return 0.0;
+  });
+  MetricsConfig config;
+  config.settle_time = 5.0;
+  const Metrics m = compute_metrics(run, config, kTe);
+  EXPECT_DOUBLE_EQ(m.duration, 10.0);
+  ASSERT_TRUE(m.convergence_time);
+  EXPECT_DOUBLE_EQ(*m.convergence_time, 2.0);
+  EXPECT_DOUBLE_EQ(m.position.max, 1.0);
+  EXPECT_DOUBLE_EQ(m.position.rms, std::sqrt(200.0 / 1001.0));
+  EXPECT_EQ(m.position.max_settled, 0.0);
+  EXPECT_NEAR(m.w1_tv_rate, 200.0, 1e-9);           // 2 a sample, 100 samples a second
+  EXPECT_NEAR(m.w1_tv_rate_settled, 200.0, 1e-9);
+  EXPECT_EQ(m.w2_tv_rate, 0.0);
+  EXPECT_DOUBLE_EQ(m.phi1_max, 1.0);                // s'' = 0 against w~ = +-1
+  EXPECT_NEAR(m.plant.at("energy_J"), 2.0 * 2.0 * 3.0 * 10.0, 1e-9);  // |tau omega|, 10 s
+  EXPECT_EQ(m.plant.at("torque_tv_rate_Nmps"), 0.0);
+  EXPECT_NEAR(m.w_hf_power, 1.0, 0.01);             // a 50 Hz square wave, all above 5 Hz
+
+  run.status = RunStatus::diverged;
+  EXPECT_FALSE(compute_metrics(run, config, kTe).convergence_time);
+}
+
+TEST(MetricsAccumulator, ALogThatLeavesTheBallAtTheEndNeverConverges) {
+  RunResult run;
+  run.log = synthetic_log(4.0, [](const std::string& c, long k) {
+    return c == "theta_err_rad" && k == 400 ? 0.5 : 0.0;
+  });
+  EXPECT_FALSE(compute_metrics(run, MetricsConfig{}, kTe).convergence_time);
+  run.log = synthetic_log(4.0, [](const std::string&, long) { return 0.0; });
+  EXPECT_EQ(compute_metrics(run, MetricsConfig{}, kTe).convergence_time, 0.0);
+}
+
 }  // namespace
 }  // namespace skidpad

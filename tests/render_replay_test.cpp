@@ -49,7 +49,7 @@ struct LiveRun {
       plant.extra_values(extra);
       row.insert(row.end(), extra.begin(), extra.end());
       log.append(row);
-      recorder.set_info(frames.info(log, log.rows() - 1));
+      recorder.set_info(frames.info(log.row(log.rows() - 1)));
       if (k + 1 < reference.samples().size()) plant.advance(command, te);
     }
     recorder.finish();
@@ -93,7 +93,7 @@ TEST(LogFrames, ReadsTheOverlayValuesAndMarksMissingOnes) {
   RunLog log({"t_s", "x_m", "y_m", "x_err_m", "mu_left", "qpos_0", "qpos_1"});
   log.append({0.5, 1.0, 2.0, 0.01, 0.3, 7.0, 8.0});
   const LogFrames frames(log.columns(), "twisting");
-  const FrameInfo f = frames.info(log, 0);
+  const FrameInfo f = frames.info(log.row(0));
   EXPECT_EQ(f.t, 0.5);
   EXPECT_EQ(f.p_WM, Eigen::Vector2d(1.0, 2.0));
   EXPECT_EQ(f.overlay.controller, "twisting");
@@ -103,7 +103,7 @@ TEST(LogFrames, ReadsTheOverlayValuesAndMarksMissingOnes) {
   EXPECT_TRUE(std::isnan(f.overlay.slip));
   ASSERT_EQ(frames.nq(), 2);
   mjtNum qpos[2];
-  frames.qpos(log, 0, qpos);
+  frames.qpos(log.row(0), qpos);
   EXPECT_EQ(qpos[0], 7.0);
   EXPECT_EQ(qpos[1], 8.0);
 }

@@ -33,12 +33,14 @@ TEST(RunRecorder, RecordsASimulatedRunAndItsLogRendersTheSame) {
   const Scenario scenario = mujoco_scenario();
   std::ostringstream log;
   RunRecorder recorder(scenario, test::small_config(dir.path() / "live"), log);
-  const RunResult run = simulate(scenario, recorder.hooks());
+  RunLog run_log;
+  LogTee sinks{&run_log, &recorder};
+  const RunOutcome run = simulate(scenario, sinks, recorder.hooks());
   recorder.finish();
   ASSERT_EQ(run.status, RunStatus::ok) << run.failure;
   EXPECT_EQ(recorder.frames(), 11u) << "t = 0, 0.1, ..., 1 s";
 
-  run.log.write_csv(dir.path() / "log.csv");
+  run_log.write_csv(dir.path() / "log.csv");
   const std::size_t n =
       render_run_log(scenario, dir.path() / "log.csv", test::small_config(dir.path() / "again"), log);
   EXPECT_EQ(n, 11u);

@@ -1,77 +1,184 @@
 #include "skidpad/app/figure.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
-#include <vector>
+#include <stdexcept>
 
 namespace skidpad {
 namespace {
 
-struct Curve {
-  std::string x, y, title;
-};
-
-struct Panel {
-  std::string title, xlabel, ylabel;
-  std::vector<Curve> curves;
-  bool equal_axes = false;
-};
-
 std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+int find(const std::vector<std::string>& columns, const std::string& name) {
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
+// Eight significant digits: far below a pixel on any axis.
+void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 8);
+  out.append(buf, res.ptr);
+}
 
 }  // namespace
 
-std::string figure_script(const RunLog& log, const std::string& title, const std::string& csv,
-                          const std::string& png) {
-  std::vector<Panel> panels;
-  panels.push_back({"(a) position and orientation errors", "t [s]", "error [m], [rad]",
-                    {{"t_s", "x_err_m", "x~ [m]"}, {"t_s", "y_err_m", "y~ [m]"},
-                     {"t_s", "theta_err_rad", "theta~ [rad]"}}});
-  panels.push_back({"(b) velocity errors", "t [s]", "error [m/s]",
-                    {{"t_s", "vx_err_mps", "v~x lateral"}, {"t_s", "vy_err_mps", "v~y longitudinal"}}});
-  if (log.index("w1_mps3") >= 0)
-    panels.push_back({"(c) inputs w~", "t [s]", "[m/s^3]",
-                      {{"t_s", "w1_tilde_mps3", "w~1"}, {"t_s", "w2_tilde_mps3", "w~2"}}});
-  else
-    panels.push_back({"(c) velocity set-points", "t [s]", "[m/s]",
-                      {{"t_s", "v_y_cmd_mps", "v_y cmd"}, {"t_s", "v_theta_cmd_mps", "v_theta cmd"}}});
-  // Equal axes unless the path is so elongated (a straight line) that they would hide it.
-  auto span = [&](const char* c) {
-    const std::vector<double> v = log.column(c);
-    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
-  };
-  const double sx = std::max(span("x_m"), span("x_ref_m")), sy = std::max(span("y_m"), span("y_ref_m"));
-  const bool equal = std::min(sx, sy) > 0.25 * std::max(sx, sy);
-  panels.push_back({"(d) paths of M", "x [m]", "y [m]",
-                    {{"x_ref_m", "y_ref_m", "reference"}, {"x_m", "y_m", "robot"}}, equal});
-  if (log.index("slip_lat_mps") >= 0) {
-    Panel slip{"(e) slip", "t [s]", "[m/s], [-]", {{"t_s", "slip_lat_mps", "lateral slip of N [m/s]"}}};
-    for (const char* c : {"slip_ratio_left", "slip_ratio_right"})
-      if (log.index(c) >= 0) slip.curves.push_back({"t_s", c, c});
-    panels.push_back(slip);
-  }
-  if (log.index("tau_left_Nm") >= 0)
-    panels.push_back({"(f) wheel torques", "t [s]", "[N m]",
-                      {{"t_s", "tau_left_Nm", "left"}, {"t_s", "tau_right_Nm", "right"}}});
+FigureData::FigureData(std::filesystem::path file, double duration, int bins)
+    : file_(std::move(file)), duration_(duration), bins_(std::max(1, bins)) {
+  out_ = std::fopen(file_.c_str(), "wb");
+  if (!out_)
+    throw std::runtime_error(file_.string() + ": cannot create (" + std::strerror(errno) + ")");
+}
 
-  const int rows = static_cast<int>((panels.size() + 1) / 2);
+FigureData::~FigureData() {
+  if (out_) std::fclose(out_);
+}
+
+void FigureData::begin(const std::vector<std::string>& columns, std::size_t) {
+  curves_.clear();
+  panels_.clear();
+  auto panel = [&](std::string title, std::string xlabel, std::string ylabel,
+                   std::vector<std::pair<std::string, std::string>> curves, bool path = false) {
+    Panel p{std::move(title), std::move(xlabel), std::move(ylabel), {}, path};
+    for (const auto& [column, name] : curves) {
+      const std::string x = path ? (column == "x_m" ? "x_m" : "x_ref_m") : "t_s";
+      const std::string y = path ? (column == "x_m" ? "y_m" : "y_ref_m") : column;
+      if (find(columns, x) < 0 || find(columns, y) < 0) continue;
+      p.curves.push_back(curves_.size());
+      curves_.push_back({name, find(columns, x), find(columns, y), path});
+    }
+    panels_.push_back(std::move(p));
+  };
+  panel("(a) position and orientation errors", "t [s]", "error [m], [rad]",
+        {{"x_err_m", "x~ [m]"}, {"y_err_m", "y~ [m]"}, {"theta_err_rad", "theta~ [rad]"}});
+  panel("(b) velocity errors", "t [s]", "error [m/s]",
+        {{"vx_err_mps", "v~x lateral"}, {"vy_err_mps", "v~y longitudinal"}});
+  if (find(columns, "w1_mps3") >= 0)
+    panel("(c) inputs w~", "t [s]", "[m/s^3]", {{"w1_tilde_mps3", "w~1"}, {"w2_tilde_mps3", "w~2"}});
+  else
+    panel("(c) velocity set-points", "t [s]", "[m/s]",
+          {{"v_y_cmd_mps", "v_y cmd"}, {"v_theta_cmd_mps", "v_theta cmd"}});
+  panel("(d) paths of M", "x [m]", "y [m]", {{"x_ref_m", "reference"}, {"x_m", "robot"}}, true);
+  if (find(columns, "slip_lat_mps") >= 0) {
+    std::vector<std::pair<std::string, std::string>> slip{{"slip_lat_mps", "lateral slip of N [m/s]"}};
+    for (const char* c : {"slip_ratio_left", "slip_ratio_right"})
+      if (find(columns, c) >= 0) slip.emplace_back(c, c);
+    panel("(e) slip", "t [s]", "[m/s], [-]", slip);
+  }
+  if (find(columns, "tau_left_Nm") >= 0)
+    panel("(f) wheel torques", "t [s]", "[N m]", {{"tau_left_Nm", "left"}, {"tau_right_Nm", "right"}});
+  const char* span_names[4] = {"x_m", "x_ref_m", "y_m", "y_ref_m"};
+  for (int i = 0; i < 4; ++i) {
+    span_cols_[i] = find(columns, span_names[i]);
+    min_[i] = HUGE_VAL, max_[i] = -HUGE_VAL;
+  }
+  t_ = find(columns, "t_s");
+  if (t_ < 0) throw std::invalid_argument("figure: the log has no t_s column");
+  bin_.assign(curves_.size(), Keep{});
+  current_ = -1;
+  rows_ = 0;
+}
+
+void FigureData::keep(std::size_t curve, std::size_t k, double x, double y) {
+  Keep& b = bin_[curve];
+  const Sample s{k, x, y};
+  if (!b.set) {
+    std::fill(std::begin(b.s), std::end(b.s), s);
+    b.set = true;
+    return;
+  }
+  if (curves_[curve].path) {
+    if (x < b.s[0].x) b.s[0] = s;
+    if (x > b.s[1].x) b.s[1] = s;
+    if (y < b.s[2].y) b.s[2] = s;
+    if (y > b.s[3].y) b.s[3] = s;
+  } else {
+    if (y < b.s[1].y) b.s[1] = s;
+    if (y > b.s[2].y) b.s[2] = s;
+    b.s[3] = s;
+  }
+}
+
+void FigureData::append(std::span<const double> row) {
+  const double t = row[static_cast<std::size_t>(t_)];
+  const long bin = duration_ > 0.0
+                       ? std::clamp(static_cast<long>(std::floor(t / duration_ * bins_)), 0L,
+                                    static_cast<long>(bins_ - 1))
+                       : 0;
+  if (bin != current_) {
+    write_bin();
+    current_ = bin;
+  }
+  for (std::size_t c = 0; c < curves_.size(); ++c)
+    keep(c, rows_, row[static_cast<std::size_t>(curves_[c].x)],
+         row[static_cast<std::size_t>(curves_[c].y)]);
+  for (int i = 0; i < 4; ++i) {
+    if (span_cols_[i] < 0) continue;
+    const double v = row[static_cast<std::size_t>(span_cols_[i])];
+    min_[i] = std::min(min_[i], v), max_[i] = std::max(max_[i], v);
+  }
+  ++rows_;
+}
+
+void FigureData::write_bin() {
+  if (current_ < 0 || curves_.empty() || !bin_[0].set) return;
+  for (Keep& b : bin_) {
+    std::stable_sort(std::begin(b.s), std::end(b.s),
+                     [](const Sample& a, const Sample& c) { return a.k < c.k; });
+    b.set = false;
+  }
+  line_.clear();
+  for (int r = 0; r < 4; ++r) {
+    for (std::size_t c = 0; c < bin_.size(); ++c) {
+      if (c) line_ += ' ';
+      append_number(line_, bin_[c].s[r].x);
+      line_ += ' ';
+      append_number(line_, bin_[c].s[r].y);
+    }
+    line_ += '\n';
+  }
+  if (std::fwrite(line_.data(), 1, line_.size(), out_) != line_.size())
+    throw std::runtime_error(file_.string() + ": write failed (" + std::strerror(errno) + ")");
+}
+
+void FigureData::close() {
+  write_bin();
+  current_ = -1;
+  const int failed = std::fclose(out_);
+  out_ = nullptr;
+  if (failed != 0)
+    throw std::runtime_error(file_.string() + ": write failed (" + std::strerror(errno) + ")");
+}
+
+std::string FigureData::script(const std::string& title, const std::string& dat,
+                               const std::string& png) const {
+  // Equal axes unless the path is so elongated (a straight line) that they would hide it.
+  auto span = [&](int i) { return max_[i] >= min_[i] ? max_[i] - min_[i] : 0.0; };
+  const double sx = std::max(span(0), span(1)), sy = std::max(span(2), span(3));
+  const bool equal = std::min(sx, sy) > 0.25 * std::max(sx, sy);
+  const int rows = static_cast<int>((panels_.size() + 1) / 2);
   std::ostringstream gp;
   gp << "# skidpad figure: edit and run `gnuplot figure.gp` in this directory to restyle.\n"
+     << "# " << dat << ": per column of the time axis, four rows of (x, y) pairs, one pair a\n"
+     << "# curve, keeping each curve's first, last, least and greatest samples in that column.\n"
      << "set terminal pngcairo size 1400," << 420 * rows << " font 'Sans,10' noenhanced\n"
      << "set output " << quote(png) << "\n"
-     << "set datafile separator ','\n"
-     << "set grid\nset key top right\n"
+     << "set grid\nset key outside right top vertical samplen 2\n"
      << "set multiplot layout " << rows << ",2 title " << quote(title) << "\n";
-  for (const Panel& p : panels) {
+  for (const Panel& p : panels_) {
     gp << "set title " << quote(p.title) << "\nset xlabel " << quote(p.xlabel)
        << "\nset ylabel " << quote(p.ylabel) << "\n"
-       << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
+       << (p.path && equal ? "set size ratio -1\n" : "set size noratio\n") << "plot ";
     for (std::size_t i = 0; i < p.curves.size(); ++i) {
-      const Curve& c = p.curves[i];
-      gp << (i ? ", \\\n     " : "") << quote(csv) << " using (column(\"" << c.x
-         << "\")):(column(\"" << c.y << "\")) with lines lw 1.5 title " << quote(c.title);
+      const std::size_t c = p.curves[i];
+      gp << (i ? ", \\\n     " : "") << quote(dat) << " using " << 2 * c + 1 << ":" << 2 * c + 2
+         << " with lines lw 1.5 title " << quote(curves_[c].title);
     }
     gp << "\n";
   }

@@ -9,44 +9,54 @@
 namespace skidpad {
 namespace {
 
-ErrorStats stats(const std::vector<double>& t, const std::vector<double>& x, double settle) {
+// RMS and max of |x| over the run and over the samples from `settle` on, accumulated.
+struct StatsSum {
   ErrorStats s;
   double sum = 0.0, sum_settled = 0.0;
-  std::size_t n_settled = 0;
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    const double a = std::abs(x[k]);
+  std::size_t n = 0, n_settled = 0;
+
+  void add(double x, bool settled) {
+    const double a = std::abs(x);
     sum += a * a;
     s.max = std::max(s.max, a);
-    if (t[k] >= settle) {
+    ++n;
+    if (settled) {
       sum_settled += a * a;
       s.max_settled = std::max(s.max_settled, a);
       ++n_settled;
     }
   }
-  if (!x.empty()) s.rms = std::sqrt(sum / static_cast<double>(x.size()));
-  if (n_settled) s.rms_settled = std::sqrt(sum_settled / static_cast<double>(n_settled));
-  return s;
-}
+  ErrorStats result() const {
+    ErrorStats r = s;
+    if (n) r.rms = std::sqrt(sum / static_cast<double>(n));
+    if (n_settled) r.rms_settled = std::sqrt(sum_settled / static_cast<double>(n_settled));
+    return r;
+  }
+};
 
-// The index of the first sample at or after `from` (t.size() when none).
-std::size_t first_at(const std::vector<double>& t, double from) {
-  return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), from) - t.begin());
-}
+// Total variation of x per second of t, over the run and from the first settled sample on;
+// 0 over fewer than two samples.
+struct TvSum {
+  double tv = 0.0, tv_settled = 0.0, prev = 0.0;
+  bool any = false;
 
-// Total variation of x from sample k0 on, per second of t over those samples; 0 for fewer
-// than two.
-double tv_rate_from(const std::vector<double>& t, const std::vector<double>& x, std::size_t k0) {
-  if (k0 + 1 >= x.size()) return 0.0;
-  double tv = 0.0;
-  for (std::size_t k = k0 + 1; k < x.size(); ++k) tv += std::abs(x[k] - x[k - 1]);
-  return tv / (t.back() - t[k0]);
-}
+  void add(double x, bool after_settled_start) {
+    if (any) {
+      tv += std::abs(x - prev);
+      if (after_settled_start) tv_settled += std::abs(x - prev);
+    }
+    prev = x;
+    any = true;
+  }
+};
 
 bool below_nyquist(double cutoff, double te) { return cutoff > 0.0 && cutoff * 2.0 * te < 1.0; }
 
-// x minus its zero-phase low-pass (high_frequency_power's filter); x not empty, cutoff
-// below Nyquist.
-std::vector<double> high_pass(const std::vector<double>& x, double te, double cutoff) {
+// The mean squares of x minus its zero-phase low-pass (high_frequency_power's filter), over
+// all of x and over x from k0 on (0 when k0 is past the end); x not empty, cutoff below
+// Nyquist.
+std::pair<double, double> high_pass_mean_squares(const std::vector<double>& x, double te,
+                                                 double cutoff, std::size_t k0) {
   // Bilinear transform of the analogue Butterworth, pre-warped to put -3 dB at the cut-off.
   const double K = std::tan(std::numbers::pi * cutoff * te), K2 = K * K;
   const double norm = 1.0 / (1.0 + std::numbers::sqrt2 * K + K2);
@@ -76,34 +86,19 @@ std::vector<double> high_pass(const std::vector<double>& x, double te, double cu
   std::reverse(y.begin(), y.end());
   pass(y);
   std::reverse(y.begin(), y.end());
-  std::vector<double> high(n);
-  for (std::size_t k = 0; k < n; ++k) high[k] = x[k] - y[pad + k];
-  return high;
+  double sum = 0.0, sum_from = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double h = x[k] - y[pad + k];
+    sum += h * h;
+    if (k >= k0) sum_from += h * h;
+  }
+  return {sum / static_cast<double>(n), k0 < n ? sum_from / static_cast<double>(n - k0) : 0.0};
 }
 
-double mean_square_from(const std::vector<double>& x, std::size_t k0) {
-  if (k0 >= x.size()) return 0.0;
-  double sum = 0.0;
-  for (std::size_t k = k0; k < x.size(); ++k) sum += x[k] * x[k];
-  return sum / static_cast<double>(x.size() - k0);
-}
-
-double max_abs_after(const std::vector<double>& t, const std::vector<double>& x, double from) {
-  double m = 0.0;
-  for (std::size_t k = 0; k < x.size(); ++k)
-    if (t[k] >= from) m = std::max(m, std::abs(x[k]));
-  return m;
-}
-
-// phi(k) = (ds(k+1) - ds(k)) / te - w~(k): under zero-order hold s'' = phi + w~ (section III).
-// Over the samples from `from` on.
-double phi_max(const std::vector<double>& t, const std::vector<double>& ds,
-               const std::vector<double>& w, double te, double from) {
-  double m = 0.0;
-  for (std::size_t k = 0; k + 1 < ds.size(); ++k)
-    if (t[k] >= from) m = std::max(m, std::abs((ds[k + 1] - ds[k]) / te - w[k]));
-  return m;
-}
+const char* const error_columns[] = {"x_err_m",    "y_err_m",    "theta_err_rad",
+                                     "vx_err_mps", "vy_err_mps", "vtheta_err_mps"};
+const char* const peak_columns[] = {"slip_lat_mps", "slip_ratio_left", "slip_ratio_right",
+                                    "mu_used_left", "mu_used_right"};
 
 }  // namespace
 
@@ -112,85 +107,187 @@ double high_frequency_power(const std::vector<double>& x, double te, double cuto
     throw std::invalid_argument("high_frequency_power: cut-off must lie in (0, 1 / (2 te)) (" +
                                 std::to_string(cutoff) + " Hz at te = " + std::to_string(te) +
                                 " s)");
-  return x.size() < 3 ? 0.0 : mean_square_from(high_pass(x, te, cutoff), 0);
+  return x.size() < 3 ? 0.0 : high_pass_mean_squares(x, te, cutoff, 0).first;
 }
 
-Metrics compute_metrics(const RunResult& run, const MetricsConfig& config, double te) {
-  const RunLog& log = run.log;
+struct MetricsAccumulator::State {
+  MetricsConfig config;
+  double te;
+  // Column indices (-1: absent).
+  int t = -1, ex = -1, ey = -1, eth = -1, s1 = -1, s2 = -1, ds1 = -1, ds2 = -1, w1 = -1,
+      w2 = -1, tl = -1, tr = -1, wl = -1, wr = -1;
+  int errors[6] = {};
+  std::vector<std::pair<std::string, int>> peaks;  // present peak columns
+
+  std::size_t n = 0;
+  double t_first = 0.0, t_last = 0.0;
+  std::optional<std::size_t> k_settled;  // the first sample at or after settle_time
+  double t_settled = 0.0;
+  StatsSum error_stats[6], position;
+  bool last_out = false, any_out = false;  // outside the tolerance ball: the last sample, any
+  double t_after_out = 0.0;               // time of the sample after the latest one outside
+  double s1_steady = 0.0, s2_steady = 0.0;
+  double phi1 = 0.0, phi2 = 0.0, phi1_settled = 0.0, phi2_settled = 0.0;
+  std::vector<double> prev;  // the previous row
+  TvSum w1_tv, w2_tv, tl_tv, tr_tv;
+  std::vector<double> w1_all, w2_all, tl_all, tr_all;  // for the high-frequency power
+  double energy = 0.0;
+  std::vector<double> peak;
+
+  double tv_rate(double tv, double t0, std::size_t k0) const {
+    return k0 + 1 >= n ? 0.0 : tv / (t_last - t0);
+  }
+};
+
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config, double te)
+    : state_(std::make_unique<State>()) {
+  state_->config = config;
+  state_->te = te;
+}
+
+MetricsAccumulator::~MetricsAccumulator() = default;
+
+void MetricsAccumulator::begin(const std::vector<std::string>& columns, std::size_t max_rows) {
+  const MetricsConfig config = state_->config;
+  const double te = state_->te;
+  state_ = std::make_unique<State>();
+  State& S = *state_;
+  S.config = config;
+  S.te = te;
+  auto find = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  };
+  S.t = find("t_s"), S.ex = find("x_err_m"), S.ey = find("y_err_m"), S.eth = find("theta_err_rad");
+  S.s1 = find("s1_mps"), S.s2 = find("s2_mps"), S.ds1 = find("ds1_mps2"), S.ds2 = find("ds2_mps2");
+  S.w1 = find("w1_tilde_mps3"), S.w2 = find("w2_tilde_mps3");
+  S.tl = find("tau_left_Nm"), S.tr = find("tau_right_Nm");
+  S.wl = find("omega_left_radps"), S.wr = find("omega_right_radps");
+  for (int i = 0; i < 6; ++i) S.errors[i] = find(error_columns[i]);
+  for (const char* c : peak_columns)
+    if (find(c) >= 0) S.peaks.emplace_back(c, find(c));
+  S.peak.assign(S.peaks.size(), 0.0);
+  if (S.t < 0 || S.ex < 0 || S.ey < 0 || S.eth < 0 || S.s1 < 0 || S.s2 < 0 || S.ds1 < 0 ||
+      S.ds2 < 0 || S.w1 < 0 || S.w2 < 0 || std::find(S.errors, S.errors + 6, -1) != S.errors + 6)
+    throw std::invalid_argument("metrics: the log lacks a column of the run's base set");
+  if (S.tl < 0 || S.tr < 0) S.tl = S.tr = -1;
+  if (S.tl < 0 || S.wl < 0 || S.wr < 0) S.wl = S.wr = -1;
+  S.w1_all.reserve(max_rows);
+  S.w2_all.reserve(max_rows);
+  if (S.tl >= 0) {
+    S.tl_all.reserve(max_rows);
+    S.tr_all.reserve(max_rows);
+  }
+}
+
+void MetricsAccumulator::append(std::span<const double> row) {
+  State& S = *state_;
+  const auto at = [&row](int c) { return row[static_cast<std::size_t>(c)]; };
+  const double t = at(S.t);
+  const bool settled = t >= S.config.settle_time;
+  if (S.n == 0) S.t_first = t;
+  if (settled && !S.k_settled) S.k_settled = S.n, S.t_settled = t;
+  const bool after_settled_start = S.k_settled && S.n > *S.k_settled;
+  for (int i = 0; i < 6; ++i) S.error_stats[i].add(at(S.errors[i]), settled);
+  const double pos = std::hypot(at(S.ex), at(S.ey));
+  S.position.add(pos, settled);
+  if (S.last_out) S.t_after_out = t;
+  S.last_out = pos > S.config.tol_pos || std::abs(at(S.eth)) > S.config.tol_theta;
+  S.any_out = S.any_out || S.last_out;
+  if (settled) {
+    S.s1_steady = std::max(S.s1_steady, std::abs(at(S.s1)));
+    S.s2_steady = std::max(S.s2_steady, std::abs(at(S.s2)));
+  }
+  if (S.n > 0) {
+    // phi(k) = (ds(k+1) - ds(k)) / te - w~(k): under zero-order hold s'' = phi + w~
+    // (section III); the previous row is sample k.
+    const auto was = [&S](int c) { return S.prev[static_cast<std::size_t>(c)]; };
+    const double p1 = std::abs((at(S.ds1) - was(S.ds1)) / S.te - was(S.w1));
+    const double p2 = std::abs((at(S.ds2) - was(S.ds2)) / S.te - was(S.w2));
+    if (was(S.t) >= 0.0) S.phi1 = std::max(S.phi1, p1), S.phi2 = std::max(S.phi2, p2);
+    if (was(S.t) >= S.config.settle_time)
+      S.phi1_settled = std::max(S.phi1_settled, p1), S.phi2_settled = std::max(S.phi2_settled, p2);
+    if (S.wl >= 0)
+      S.energy += (std::abs(was(S.tl) * was(S.wl)) + std::abs(was(S.tr) * was(S.wr))) *
+                  (t - was(S.t));
+  }
+  S.w1_tv.add(at(S.w1), after_settled_start);
+  S.w2_tv.add(at(S.w2), after_settled_start);
+  S.w1_all.push_back(at(S.w1));
+  S.w2_all.push_back(at(S.w2));
+  if (S.tl >= 0) {
+    S.tl_tv.add(at(S.tl), after_settled_start);
+    S.tr_tv.add(at(S.tr), after_settled_start);
+    S.tl_all.push_back(at(S.tl));
+    S.tr_all.push_back(at(S.tr));
+  }
+  if (t >= 0.0)
+    for (std::size_t i = 0; i < S.peaks.size(); ++i)
+      S.peak[i] = std::max(S.peak[i], std::abs(at(S.peaks[i].second)));
+  S.prev.assign(row.begin(), row.end());
+  S.t_last = t;
+  ++S.n;
+}
+
+Metrics MetricsAccumulator::finish(const RunOutcome& run) {
+  State& S = *state_;
   Metrics m;
   m.status = run.status == RunStatus::ok ? "ok" : "diverged";
   m.mu_req = run.mu_req;
-  const std::vector<double> t = log.column("t_s");
-  if (t.empty()) return m;
-  m.duration = t.back();
-  const double settle = config.settle_time;
-  for (const char* c : {"x_err_m", "y_err_m", "theta_err_rad", "vx_err_mps", "vy_err_mps",
-                        "vtheta_err_mps"})
-    m.errors[c] = stats(t, log.column(c), settle);
-
-  const std::vector<double> ex = log.column("x_err_m"), ey = log.column("y_err_m"),
-                            eth = log.column("theta_err_rad");
-  std::vector<double> pos(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) pos[k] = std::hypot(ex[k], ey[k]);
-  m.position = stats(t, pos, settle);
+  if (S.n == 0) return m;
+  m.duration = S.t_last;
+  for (int i = 0; i < 6; ++i) m.errors[error_columns[i]] = S.error_stats[i].result();
+  m.position = S.position.result();
   // The ball is entered for good after the last sample outside it.
-  std::optional<std::size_t> last_out;
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (pos[k] > config.tol_pos || std::abs(eth[k]) > config.tol_theta) last_out = k;
-  if (run.status == RunStatus::ok && (!last_out || *last_out + 1 < t.size()))
-    m.convergence_time = last_out ? t[*last_out + 1] : t.front();
-
-  const std::vector<double> w1 = log.column("w1_tilde_mps3"), w2 = log.column("w2_tilde_mps3");
-  m.s1_steady = max_abs_after(t, log.column("s1_mps"), settle);
-  m.s2_steady = max_abs_after(t, log.column("s2_mps"), settle);
-  const std::vector<double> ds1 = log.column("ds1_mps2"), ds2 = log.column("ds2_mps2");
-  m.phi1_max = phi_max(t, ds1, w1, te, 0.0);
-  m.phi2_max = phi_max(t, ds2, w2, te, 0.0);
-  m.phi1_max_settled = phi_max(t, ds1, w1, te, settle);
-  m.phi2_max_settled = phi_max(t, ds2, w2, te, settle);
-  const std::size_t k_settled = first_at(t, settle);
-  m.w1_tv_rate = tv_rate_from(t, w1, 0);
-  m.w2_tv_rate = tv_rate_from(t, w2, 0);
-  m.w1_tv_rate_settled = tv_rate_from(t, w1, k_settled);
-  m.w2_tv_rate_settled = tv_rate_from(t, w2, k_settled);
-  if (w1.size() >= 3 && w2.size() >= 3 && below_nyquist(hf_cutoff, te)) {
-    const std::vector<double> h1 = high_pass(w1, te, hf_cutoff), h2 = high_pass(w2, te, hf_cutoff);
-    m.w_hf_power = mean_square_from(h1, 0) + mean_square_from(h2, 0);
-    m.w_hf_power_settled = mean_square_from(h1, k_settled) + mean_square_from(h2, k_settled);
+  if (run.status == RunStatus::ok && !S.last_out)
+    m.convergence_time = S.any_out ? S.t_after_out : S.t_first;
+  m.s1_steady = S.s1_steady, m.s2_steady = S.s2_steady;
+  m.phi1_max = S.phi1, m.phi2_max = S.phi2;
+  m.phi1_max_settled = S.phi1_settled, m.phi2_max_settled = S.phi2_settled;
+  const std::size_t k_settled = S.k_settled.value_or(S.n);
+  m.w1_tv_rate = S.tv_rate(S.w1_tv.tv, S.t_first, 0);
+  m.w2_tv_rate = S.tv_rate(S.w2_tv.tv, S.t_first, 0);
+  m.w1_tv_rate_settled = S.tv_rate(S.w1_tv.tv_settled, S.t_settled, k_settled);
+  m.w2_tv_rate_settled = S.tv_rate(S.w2_tv.tv_settled, S.t_settled, k_settled);
+  // One column at a time, each released once used: the memory peak is one column's copy.
+  const auto hf = [&](std::vector<double>& x) {
+    const auto p = high_pass_mean_squares(x, S.te, hf_cutoff, k_settled);
+    std::vector<double>().swap(x);
+    return p;
+  };
+  const bool hf_defined = below_nyquist(hf_cutoff, S.te);
+  if (S.n >= 3 && hf_defined) {
+    const auto p1 = hf(S.w1_all), p2 = hf(S.w2_all);
+    m.w_hf_power = p1.first + p2.first;
+    m.w_hf_power_settled = p1.second + p2.second;
   }
 
   // Plant columns, where the plant logs them.
-  const std::vector<double> tl = log.column("tau_left_Nm"), tr = log.column("tau_right_Nm");
-  if (!tl.empty() && !tr.empty()) {
-    m.plant["torque_tv_rate_Nmps"] = tv_rate_from(t, tl, 0) + tv_rate_from(t, tr, 0);
-    m.plant["torque_tv_rate_settled_Nmps"] =
-        tv_rate_from(t, tl, k_settled) + tv_rate_from(t, tr, k_settled);
-    if (tl.size() >= 3 && below_nyquist(hf_cutoff, te)) {
-      const std::vector<double> hl = high_pass(tl, te, hf_cutoff),
-                                hr = high_pass(tr, te, hf_cutoff);
-      m.plant["torque_hf_power_N2m2"] = mean_square_from(hl, 0) + mean_square_from(hr, 0);
-      if (k_settled < t.size())
-        m.plant["torque_hf_power_settled_N2m2"] =
-            mean_square_from(hl, k_settled) + mean_square_from(hr, k_settled);
+  if (S.tl >= 0) {
+    m.plant["torque_tv_rate_Nmps"] =
+        S.tv_rate(S.tl_tv.tv, S.t_first, 0) + S.tv_rate(S.tr_tv.tv, S.t_first, 0);
+    m.plant["torque_tv_rate_settled_Nmps"] = S.tv_rate(S.tl_tv.tv_settled, S.t_settled, k_settled) +
+                                             S.tv_rate(S.tr_tv.tv_settled, S.t_settled, k_settled);
+    if (S.n >= 3 && hf_defined) {
+      const auto pl = hf(S.tl_all), pr = hf(S.tr_all);
+      m.plant["torque_hf_power_N2m2"] = pl.first + pr.first;
+      if (k_settled < S.n) m.plant["torque_hf_power_settled_N2m2"] = pl.second + pr.second;
     }
-    const std::vector<double> wl = log.column("omega_left_radps"),
-                              wr = log.column("omega_right_radps");
-    if (!wl.empty() && !wr.empty()) {
-      double energy = 0.0;
-      for (std::size_t k = 0; k + 1 < t.size(); ++k)
-        energy += (std::abs(tl[k] * wl[k]) + std::abs(tr[k] * wr[k])) * (t[k + 1] - t[k]);
-      m.plant["energy_J"] = energy;
-    }
+    if (S.wl >= 0) m.plant["energy_J"] = S.energy;
   }
-  for (const char* c : {"slip_lat_mps", "slip_ratio_left", "slip_ratio_right", "mu_used_left",
-                        "mu_used_right"}) {
-    const std::vector<double> x = log.column(c);
-    if (!x.empty()) m.plant[std::string("peak_") + c] = max_abs_after(t, x, 0.0);
-  }
+  for (std::size_t i = 0; i < S.peaks.size(); ++i)
+    m.plant[std::string("peak_") + S.peaks[i].first] = S.peak[i];
   return m;
 }
 
-std::string metrics_json(const Metrics& m, const RunResult& run, const Scenario& scenario) {
+Metrics compute_metrics(const RunResult& run, const MetricsConfig& config, double te) {
+  MetricsAccumulator acc(config, te);
+  if (run.log.columns().empty()) return acc.finish(run);
+  run.log.replay(acc);
+  return acc.finish(run);
+}
+
+std::string metrics_json(const Metrics& m, const RunOutcome& run, const Scenario& scenario) {
   using nlohmann::ordered_json;
   auto stats_json = [](const ErrorStats& s) {
     return ordered_json{{"rms", s.rms},

@@ -43,7 +43,7 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
   return std::make_unique<PaperPlant>(s.robot, s.initial, s.simulation.step);
 }
 
-RunResult simulate(const Scenario& scenario, const RunHooks& hooks) {
+RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hooks) {
   const double te = scenario.controller.te;
   const ReferenceTrajectory reference(scenario.reference, scenario.robot,
                                       scenario.simulation.duration, te);
@@ -56,13 +56,13 @@ RunResult simulate(const Scenario& scenario, const RunHooks& hooks) {
   else
     columns.insert(columns.end(), {"v_y_cmd_mps", "v_theta_cmd_mps"});
   for (auto& c : plant->extra_columns()) columns.push_back(std::move(c));
-  RunResult result;
-  result.log = RunLog(columns);
+  RunOutcome result;
   result.controller = controller->name();
   result.mu_req = reference.max_acceleration() / g;
   if (hooks.on_start) hooks.on_start(*plant, reference);
 
   const auto samples = reference.samples().size();
+  sink.begin(columns, samples);
   std::vector<double> row, extra;
   for (std::size_t k = 0; k < samples; ++k) {
     const ReferenceSample& ref = reference.samples()[k];
@@ -86,8 +86,7 @@ RunResult simulate(const Scenario& scenario, const RunHooks& hooks) {
     extra.clear();
     plant->extra_values(extra);
     row.insert(row.end(), extra.begin(), extra.end());
-    result.log.append(row);
-    if (hooks.on_sample) hooks.on_sample(result.log);
+    sink.append(row);
     if (k + 1 >= samples) break;
     try {
       plant->advance(out.command, te);
@@ -97,6 +96,12 @@ RunResult simulate(const Scenario& scenario, const RunHooks& hooks) {
       break;
     }
   }
+  return result;
+}
+
+RunResult simulate(const Scenario& scenario, const RunHooks& hooks) {
+  RunResult result;
+  static_cast<RunOutcome&>(result) = simulate(scenario, result.log, hooks);
   return result;
 }
 

@@ -1,14 +1,37 @@
 #include "skidpad/app/run_log.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
 namespace skidpad {
+namespace {
 
-void RunLog::append(const std::vector<double>& row) {
+constexpr std::size_t block = 64 * 1024;  // CsvLog's write size [bytes]
+
+// One CSV line: the values in shortest round-trip form, comma separated, '\n' at the end.
+void append_line(std::string& out, std::span<const double> row) {
+  char buf[32];
+  for (std::size_t c = 0; c < row.size(); ++c) {
+    if (c) out += ',';
+    const auto res = std::to_chars(buf, buf + sizeof buf, row[c]);
+    out.append(buf, res.ptr);
+  }
+  out += '\n';
+}
+
+}  // namespace
+
+void RunLog::begin(const std::vector<std::string>& columns, std::size_t max_rows) {
+  columns_ = columns;
+  values_.clear();
+  values_.reserve(max_rows * columns_.size());
+}
+
+void RunLog::append(std::span<const double> row) {
   if (row.size() != columns_.size())
     throw std::logic_error("RunLog::append: row has " + std::to_string(row.size()) +
                            " values for " + std::to_string(columns_.size()) + " columns");
@@ -29,23 +52,15 @@ std::vector<double> RunLog::column(const std::string& name) const {
   return out;
 }
 
+void RunLog::replay(LogSink& sink) const {
+  sink.begin(columns_, rows());
+  for (std::size_t r = 0; r < rows(); ++r) sink.append(row(r));
+}
+
 void RunLog::write_csv(const std::filesystem::path& file) const {
-  std::ofstream out(file, std::ios::binary);
-  for (std::size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
-  out << '\n';
-  std::string line;
-  char buf[32];
-  for (std::size_t r = 0; r < rows(); ++r) {
-    line.clear();
-    for (std::size_t c = 0; c < columns_.size(); ++c) {
-      if (c) line += ',';
-      const auto res = std::to_chars(buf, buf + sizeof buf, at(r, c));
-      line.append(buf, res.ptr);
-    }
-    line += '\n';
-    out << line;
-  }
-  if (!out.flush()) throw std::runtime_error(file.string() + ": write failed");
+  CsvLog csv(file);
+  replay(csv);
+  csv.close();
 }
 
 RunLog RunLog::read_csv(const std::filesystem::path& file) {
@@ -76,6 +91,45 @@ RunLog RunLog::read_csv(const std::filesystem::path& file) {
     log.append(row);
   }
   return log;
+}
+
+CsvLog::CsvLog(std::filesystem::path file) : file_(std::move(file)) {
+  out_ = std::fopen(file_.c_str(), "wb");
+  if (!out_)
+    throw LogWriteError(file_.string() + ": cannot create (" + std::strerror(errno) + ")");
+  buffer_.reserve(2 * block);
+}
+
+CsvLog::~CsvLog() {
+  if (out_) std::fclose(out_);
+}
+
+void CsvLog::begin(const std::vector<std::string>& columns, std::size_t) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (c) buffer_ += ',';
+    buffer_ += columns[c];
+  }
+  buffer_ += '\n';
+}
+
+void CsvLog::append(std::span<const double> row) {
+  append_line(buffer_, row);
+  if (buffer_.size() >= block) flush();
+}
+
+void CsvLog::flush() {
+  if (!out_) throw std::logic_error("CsvLog: write after close");
+  if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size())
+    throw LogWriteError(file_.string() + ": write failed (" + std::strerror(errno) + ")");
+  buffer_.clear();
+}
+
+void CsvLog::close() {
+  flush();
+  const int failed = std::fclose(out_);
+  out_ = nullptr;
+  if (failed != 0)
+    throw LogWriteError(file_.string() + ": write failed (" + std::strerror(errno) + ")");
 }
 
 }  // namespace skidpad

@@ -28,23 +28,51 @@ RunSource read_source(const std::filesystem::path& dir) {
   }
 }
 
-Metrics write_run(const std::filesystem::path& dir, const RunResult& run, const Scenario& scenario,
-                  bool figure) {
-  run.log.write_csv(dir / "log.csv");
-  const Metrics m = compute_metrics(run, scenario.metrics, scenario.controller.te);
-  std::ofstream json(dir / "metrics.json");
-  json << metrics_json(m, run, scenario);
-  if (!json.flush()) throw std::runtime_error((dir / "metrics.json").string() + ": write failed");
-  if (figure) {
-    const std::string title = scenario.name + " - " + run.controller + " on the " +
-                              (scenario.simulation.plant == PlantKind::paper ? "paper" : "MuJoCo") +
+RunWriter::RunWriter(const std::filesystem::path& dir, const Scenario& scenario, bool figure)
+    : dir_(dir),
+      scenario_(scenario),
+      csv_(dir / "log.csv"),
+      metrics_(scenario.metrics, scenario.controller.te) {
+  if (figure) figure_.emplace(dir / "figure.dat", scenario.simulation.duration);
+}
+
+void RunWriter::begin(const std::vector<std::string>& columns, std::size_t max_rows) {
+  csv_.begin(columns, max_rows);
+  metrics_.begin(columns, max_rows);
+  if (figure_) figure_->begin(columns, max_rows);
+}
+
+void RunWriter::append(std::span<const double> row) {
+  csv_.append(row);
+  metrics_.append(row);
+  if (figure_) figure_->append(row);
+}
+
+Metrics RunWriter::finish(const RunOutcome& run) {
+  csv_.close();
+  const Metrics m = metrics_.finish(run);
+  std::ofstream json(dir_ / "metrics.json");
+  json << metrics_json(m, run, scenario_);
+  if (!json.flush()) throw std::runtime_error((dir_ / "metrics.json").string() + ": write failed");
+  if (figure_) {
+    figure_->close();
+    const std::string title = scenario_.name + " - " + run.controller + " on the " +
+                              (scenario_.simulation.plant == PlantKind::paper ? "paper" : "MuJoCo") +
                               " plant";
-    std::ofstream gp(dir / "figure.gp");
-    gp << figure_script(run.log, title, "log.csv", "figure.png");
+    std::ofstream gp(dir_ / "figure.gp");
+    gp << figure_->script(title, "figure.dat", "figure.png");
+    if (!gp.flush()) throw std::runtime_error((dir_ / "figure.gp").string() + ": write failed");
     gp.close();
-    run_gnuplot(dir, "figure.gp");
+    run_gnuplot(dir_, "figure.gp");
   }
   return m;
+}
+
+Metrics write_run(const std::filesystem::path& dir, const RunResult& run, const Scenario& scenario,
+                  bool figure) {
+  RunWriter writer(dir, scenario, figure);
+  run.log.replay(writer);
+  return writer.finish(run);
 }
 
 }  // namespace skidpad

@@ -89,19 +89,29 @@ int run_command(const RunOptions& o) {
       throw InputError(o.scenario + ": " + e.what());
     }
   }
-  RunResult run;
+  // The log streams into a temporary directory renamed into place once all is written.
+  std::optional<OutputDir> dir;
+  std::optional<RunWriter> writer;
   try {
-    run = simulate(scenario, recorder ? recorder->hooks() : RunHooks{});
+    dir.emplace(out);
+    writer.emplace(dir->path(), scenario);
+  } catch (const std::runtime_error& e) {
+    throw OutputError(e.what());
+  }
+  RunOutcome run;
+  try {
+    LogTee sinks{&*writer, recorder ? &*recorder : nullptr};
+    run = simulate(scenario, sinks, recorder ? recorder->hooks() : RunHooks{});
     if (recorder) recorder->finish();
   } catch (const RenderWriteError& e) {
     throw OutputError(e.what());
+  } catch (const LogWriteError& e) {
+    throw OutputError(e.what());
   }
-  std::optional<OutputDir> dir;
   Metrics m;
   try {
-    dir.emplace(out);
     write_source(dir->path(), {std::filesystem::absolute(o.scenario), sets});
-    m = write_run(dir->path(), run, scenario);
+    m = writer->finish(run);
     dir->commit();
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
@@ -115,7 +125,7 @@ int run_command(const RunOptions& o) {
     std::cout << "the run ends before metrics.settle_time = " << scenario.metrics.settle_time
               << " s; RMS position error " << m.position.rms << " m over the whole run";
   std::cout << "; mu_req = " << m.mu_req << "\n"
-            << "skidpad: wrote " << out.string() << "/{log.csv,metrics.json,figure.png,figure.gp}\n";
+            << "skidpad: wrote " << out.string() << "/{log.csv,metrics.json,figure.png,figure.gp,figure.dat}\n";
   if (recorder)
     std::cout << "skidpad: rendered " << recorder->frames() << " frames into "
               << render_config(scenario, o.render).dir << "\n";

@@ -16,9 +16,8 @@ int find(const std::vector<std::string>& columns, const std::string& name) {
 }
 
 // The value in `column`, or `missing` when the log has no such column (column < 0).
-double value(const RunLog& log, std::size_t row, int column,
-             double missing = OverlayInfo::none) {
-  return column < 0 ? missing : log.at(row, static_cast<std::size_t>(column));
+double value(std::span<const double> row, int column, double missing = OverlayInfo::none) {
+  return column < 0 ? missing : row[static_cast<std::size_t>(column)];
 }
 
 }  // namespace
@@ -45,25 +44,25 @@ LogFrames::LogFrames(const std::vector<std::string>& columns, std::string contro
   }
 }
 
-FrameInfo LogFrames::info(const RunLog& log, std::size_t row) const {
+FrameInfo LogFrames::info(std::span<const double> row) const {
   FrameInfo f;
-  f.t = value(log, row, t_, 0.0);
-  f.p_WM = {value(log, row, x_, 0.0), value(log, row, y_, 0.0)};
-  f.theta = value(log, row, theta_, 0.0);
-  f.p_WMr = {value(log, row, x_ref_, 0.0), value(log, row, y_ref_, 0.0)};
+  f.t = value(row, t_, 0.0);
+  f.p_WM = {value(row, x_, 0.0), value(row, y_, 0.0)};
+  f.theta = value(row, theta_, 0.0);
+  f.p_WMr = {value(row, x_ref_, 0.0), value(row, y_ref_, 0.0)};
   f.overlay.controller = controller_;
-  f.overlay.mu_left = value(log, row, mu_left_);
-  f.overlay.mu_right = value(log, row, mu_right_);
-  f.overlay.x_err = value(log, row, x_err_);
-  f.overlay.y_err = value(log, row, y_err_);
-  f.overlay.theta_err = value(log, row, theta_err_);
-  f.overlay.slip = value(log, row, slip_);
+  f.overlay.mu_left = value(row, mu_left_);
+  f.overlay.mu_right = value(row, mu_right_);
+  f.overlay.x_err = value(row, x_err_);
+  f.overlay.y_err = value(row, y_err_);
+  f.overlay.theta_err = value(row, theta_err_);
+  f.overlay.slip = value(row, slip_);
   return f;
 }
 
-void LogFrames::qpos(const RunLog& log, std::size_t row, mjtNum* qpos) const {
+void LogFrames::qpos(std::span<const double> row, mjtNum* qpos) const {
   for (std::size_t i = 0; i < qpos_.size(); ++i) {
-    qpos[i] = log.at(row, static_cast<std::size_t>(qpos_[i]));
+    qpos[i] = row[static_cast<std::size_t>(qpos_[i])];
   }
 }
 
@@ -81,8 +80,8 @@ std::size_t render_log(const mjModel* m, const RunLog& log, const std::string& c
   FrameRecorder recorder(m, config, std::move(decor), duration, out);
   const DataPtr d = make_data(m);
   for (std::size_t row = 0; row < log.rows(); ++row) {
-    frames.qpos(log, row, d->qpos);
-    const FrameInfo info = frames.info(log, row);
+    frames.qpos(log.row(row), d->qpos);
+    const FrameInfo info = frames.info(log.row(row));
     d->time = info.t;
     recorder.observe(m, d.get());
     recorder.set_info(info);

@@ -37,12 +37,14 @@ RunHooks RunRecorder::hooks() {
     recorder_->observe(mujoco.model(), mujoco.data());
     mujoco.set_step_observer(recorder_->observer());
   };
-  hooks.on_sample = [this](const RunLog& log) {
-    if (!frames_) frames_.emplace(log.columns(), controller_);
-    recorder_->set_info(frames_->info(log, log.rows() - 1));
-  };
   return hooks;
 }
+
+void RunRecorder::begin(const std::vector<std::string>& columns, std::size_t) {
+  frames_.emplace(columns, controller_);
+}
+
+void RunRecorder::append(std::span<const double> row) { recorder_->set_info(frames_->info(row)); }
 
 void RunRecorder::finish() {
   if (recorder_) recorder_->finish();

@@ -1,19 +1,83 @@
 #pragma once
-// The paper's figure for one run, drawn by gnuplot from log.csv.
+// The paper's figure for one run, drawn by gnuplot from decimated data written while the
+// run goes.
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
-#include "skidpad/app/run_log.hpp"
+#include "skidpad/app/log_sink.hpp"
 
 namespace skidpad {
 
-// The gnuplot script that draws `png` from `csv` (paths as written in the script): panels
-// (a) position and orientation errors, (b) lateral and longitudinal velocity errors,
-// (c) the inputs, (d) the paths in the (x, y) plane, and where the log has them
-// (e) slip and (f) wheel torques.
-std::string figure_script(const RunLog& log, const std::string& title, const std::string& csv,
-                          const std::string& png);
+// The figure's data (figure.dat), a LogSink: the run's time is cut into `bins` equal
+// columns (at least one per pixel column of a panel), and each column keeps, for each curve,
+// the samples at its first and last time and at its minimum and maximum (for the path
+// panel: at x's and y's minimum and maximum), written in time order as four rows as soon as
+// the column is complete. A line through them covers the same pixels as one through every
+// sample (chattering panels look the same) at a size that does not grow with the run.
+// Panels: (a) position and orientation errors, (b) lateral and longitudinal velocity
+// errors, (c) the inputs, (d) the paths in the (x, y) plane, and where the log has them
+// (e) slip and (f) wheel torques. Throws std::runtime_error naming the file on a failed write.
+class FigureData final : public LogSink {
+ public:
+  static constexpr int default_bins = 700;  // a panel is 700 px wide in figure.png
+
+  FigureData(std::filesystem::path file, double duration, int bins = default_bins);
+  ~FigureData() override;
+  FigureData(const FigureData&) = delete;
+  FigureData& operator=(const FigureData&) = delete;
+
+  void begin(const std::vector<std::string>& columns, std::size_t max_rows) override;
+  void append(std::span<const double> row) override;
+  // Writes the last column and closes the file.
+  void close();
+
+  // The gnuplot script that draws `png` from the data file `dat` (paths as written in the
+  // script).
+  std::string script(const std::string& title, const std::string& dat,
+                     const std::string& png) const;
+
+ private:
+  struct Curve {
+    std::string title;
+    int x = -1, y = -1;  // log columns
+    bool path = false;   // a curve in the (x, y) plane, not against time
+  };
+  struct Panel {
+    std::string title, xlabel, ylabel;
+    std::vector<std::size_t> curves;  // into curves_
+    bool path = false;
+  };
+  struct Sample {
+    std::size_t k;  // row number
+    double x, y;
+  };
+  // Per curve and bin, four samples: against time the first, the minimum, the maximum and
+  // the last; on the path those at the minimum and maximum of x and of y.
+  struct Keep {
+    Sample s[4];
+    bool set = false;
+  };
+
+  void keep(std::size_t curve, std::size_t k, double x, double y);
+  void write_bin();
+
+  std::filesystem::path file_;
+  double duration_;
+  int bins_;
+  std::FILE* out_ = nullptr;
+  std::vector<Curve> curves_;
+  std::vector<Panel> panels_;
+  int t_ = -1;              // the time column
+  std::vector<Keep> bin_;  // the current bin, per curve
+  long current_ = -1;      // its index
+  std::size_t rows_ = 0;   // rows seen
+  double min_[4] = {}, max_[4] = {};  // of x_m, x_ref_m, y_m, y_ref_m
+  int span_cols_[4] = {-1, -1, -1, -1};
+  std::string line_;
+};
 
 // Runs gnuplot on `script` in `dir`. False (and a line on stderr, once) when gnuplot is
 // missing or fails: the figure is optional, the run's data is not.

@@ -1,7 +1,8 @@
 #pragma once
-// What a run measured, computed from its log.
+// What a run measured, computed online from its log rows as the run makes them.
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,9 +54,29 @@ inline constexpr double hf_cutoff = 5.0;
 // 0 < cutoff < 1 / (2 te), the Nyquist frequency (compute_metrics then omits the metric).
 double high_frequency_power(const std::vector<double>& x, double te, double cutoff);
 
+// The metrics of a run, row by row: a LogSink that keeps a few numbers per metric and,
+// for the one metric that needs the whole run (the high-frequency power of w~ and of the
+// wheel torques: its zero-phase filter runs backwards from the end), those four columns
+// alone: 32 bytes a sample (w~1, w~2, tau_left, tau_right), 1.9 MB for 600 s at te =
+// 0.01 s, plus one column's filtered copy while finish() computes it.
+class MetricsAccumulator final : public LogSink {
+ public:
+  MetricsAccumulator(const MetricsConfig& config, double te);
+  ~MetricsAccumulator() override;
+  void begin(const std::vector<std::string>& columns, std::size_t max_rows) override;
+  void append(std::span<const double> row) override;
+  // The metrics of the rows seen, for a run that ended as `run` says.
+  Metrics finish(const RunOutcome& run);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// The same metrics from a log in memory.
 Metrics compute_metrics(const RunResult& run, const MetricsConfig& config, double te);
 
 // metrics.json's text: the metrics, the scenario's name, controller and failure if any.
-std::string metrics_json(const Metrics& m, const RunResult& run, const Scenario& scenario);
+std::string metrics_json(const Metrics& m, const RunOutcome& run, const Scenario& scenario);
 
 }  // namespace skidpad

@@ -1,6 +1,6 @@
 #pragma once
 // One closed-loop run: a plant, a controller sampled every te with zero-order hold, the
-// reference, and the log.
+// reference, and the log, handed row by row to a LogSink as the run goes.
 
 #include <functional>
 #include <memory>
@@ -14,24 +14,31 @@ namespace skidpad {
 
 enum class RunStatus { ok, diverged };
 
-struct RunResult {
-  RunLog log{{}};
+// How a run ended, without its log.
+struct RunOutcome {
   RunStatus status = RunStatus::ok;
   std::string failure;        // for diverged: which variable became non-finite, and when
   std::string controller;     // the controller's name
   double mu_req = 0.0;        // max |a| of M_r / g: the least friction the path needs [-]
 };
 
+// A run with its whole log in memory.
+struct RunResult : RunOutcome {
+  RunLog log;
+};
+
 struct RunHooks {
   // Called once the plant and reference exist, before the first sample (attach a renderer).
   std::function<void(Plant&, const ReferenceTrajectory&)> on_start;
-  // Called after each logged sample with the log so far.
-  std::function<void(const RunLog&)> on_sample;
 };
 
 std::unique_ptr<Plant> make_plant(const Scenario& scenario);
 
-// Runs the scenario to its duration, or until the state becomes non-finite (diverged).
+// Runs the scenario to its duration, or until the state becomes non-finite (diverged),
+// giving each logged sample to `sink` as it is made (nothing of the log is kept here).
+RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hooks = {});
+
+// The same run with its log kept in memory.
 RunResult simulate(const Scenario& scenario, const RunHooks& hooks = {});
 
 }  // namespace skidpad

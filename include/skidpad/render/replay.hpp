@@ -23,10 +23,10 @@ class LogFrames {
   LogFrames(const std::vector<std::string>& columns, std::string controller);
 
   // The frame values of `row` (log has the columns given to the constructor).
-  FrameInfo info(const RunLog& log, std::size_t row) const;
+  FrameInfo info(std::span<const double> row) const;
   int nq() const { return static_cast<int>(qpos_.size()); }  // qpos_i columns found
   // Copies row's qpos_0 ... into `qpos` (nq() values).
-  void qpos(const RunLog& log, std::size_t row, mjtNum* qpos) const;
+  void qpos(std::span<const double> row, mjtNum* qpos) const;
 
  private:
   std::string controller_;

@@ -17,17 +17,20 @@
 
 namespace skidpad {
 
-class RunRecorder {
+class RunRecorder final : public LogSink {
  public:
   // Throws std::invalid_argument if the scenario does not run on the MuJoCo plant or the
   // config is bad.
   RunRecorder(const Scenario& scenario, const RenderConfig& config,
               std::ostream& log = std::cerr);
 
-  // For simulate(): on_start attaches a FrameRecorder to the plant's step observer,
-  // on_sample gives it each logged sample's values. RenderWriteError escapes simulate()
-  // when a frame cannot be written (the CLI: exit status 4).
+  // For simulate(): on_start attaches a FrameRecorder to the plant's step observer, and
+  // the recorder, as the run's LogSink (or one of them), gives it each logged sample's
+  // values. RenderWriteError escapes simulate() when a frame cannot be written (the CLI:
+  // exit status 4).
   RunHooks hooks();
+  void begin(const std::vector<std::string>& columns, std::size_t max_rows) override;
+  void append(std::span<const double> row) override;
   // After simulate(): the last frames, the video. Throws RenderWriteError.
   void finish();
   std::size_t frames() const { return recorder_ ? recorder_->frames() : 0; }
