@@ -10,6 +10,7 @@ endif()
 
 option(SKIDPAD_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SKIDPAD_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(SKIDPAD_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -43,23 +44,57 @@ target_include_directories(skidpad PUBLIC
 target_compile_options(skidpad PRIVATE ${SKIDPAD_WARNINGS})
 # Only the model loader needs the source tree (its fallback for relative model paths); keeping
 # the definition off every other file lets their objects be shared between checkouts (ccache).
-set_source_files_properties(src/mujoco/model_io.cpp PROPERTIES
-  COMPILE_DEFINITIONS SKIDPAD_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# It picks the source tree for binaries under the build tree, else the installed data.
+include(GNUInstallDirs)
+set_source_files_properties(src/mujoco/model_io.cpp PROPERTIES COMPILE_DEFINITIONS
+  "SKIDPAD_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";SKIDPAD_BINARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";SKIDPAD_INSTALL_DATADIR=\"${CMAKE_INSTALL_FULL_DATADIR}/skidpad\"")
+set_source_files_properties(src/app/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS SKIDPAD_VERSION="${PROJECT_VERSION}")
+# Position-independent so that the Python module (a shared object) can link it; without
+# semantic interposition GCC still inlines across the library's own functions.
+set_target_properties(skidpad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(skidpad PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_link_libraries(skidpad
-  PUBLIC Eigen3::Eigen mujoco::mujoco
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PNG::PNG
-          PkgConfig::OSMesa Threads::Threads)
+  PUBLIC Eigen3::Eigen mujoco::mujoco nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::OSMesa Threads::Threads ${CMAKE_DL_LIBS})
 
 add_executable(skidpad_cli src/cli/main.cpp)
 set_target_properties(skidpad_cli PROPERTIES OUTPUT_NAME skidpad)
 target_compile_options(skidpad_cli PRIVATE ${SKIDPAD_WARNINGS})
 target_link_libraries(skidpad_cli PRIVATE skidpad CLI11::CLI11)
 
+# The CMake package: find_package(skidpad) then target_link_libraries(app skidpad::skidpad)
+# (docs/cpp-controller.md). The config finds what the static library's users link.
 install(TARGETS skidpad skidpad_cli EXPORT skidpadTargets)
-install(DIRECTORY include/skidpad DESTINATION include)
-install(DIRECTORY models DESTINATION share/skidpad)
-install(EXPORT skidpadTargets NAMESPACE skidpad:: DESTINATION lib/cmake/skidpad)
+install(DIRECTORY include/skidpad DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/skidpad)
+set(SKIDPAD_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/skidpad)
+install(EXPORT skidpadTargets NAMESPACE skidpad:: DESTINATION ${SKIDPAD_CMAKE_DIR})
+file(RELATIVE_PATH SKIDPAD_CONFIG_TO_DATA ${CMAKE_INSTALL_FULL_LIBDIR}/cmake/skidpad
+     ${CMAKE_INSTALL_FULL_DATADIR}/skidpad)
+file(CONFIGURE OUTPUT skidpadConfig.cmake CONTENT [[
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(mujoco 2.2)
+find_dependency(nlohmann_json 3.10)
+find_dependency(tomlplusplus)
+find_dependency(PNG)
+find_dependency(Threads)
+find_dependency(PkgConfig)
+pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+include("${CMAKE_CURRENT_LIST_DIR}/skidpadTargets.cmake")
+# The installed models/ and scenarios/ (the library also finds them itself).
+get_filename_component(skidpad_DATA_DIR "${CMAKE_CURRENT_LIST_DIR}/@SKIDPAD_CONFIG_TO_DATA@" ABSOLUTE)
+]] @ONLY)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(skidpadConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/skidpadConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/skidpadConfigVersion.cmake
+        DESTINATION ${SKIDPAD_CMAKE_DIR})
 
+if(SKIDPAD_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SKIDPAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -44,11 +44,17 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
 }
 
 RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hooks) {
+  const std::unique_ptr<Controller> own = make_controller(scenario.controller, scenario.robot);
+  return simulate(scenario, *own, sink, hooks);
+}
+
+RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
+                    const RunHooks& hooks) {
   const double te = scenario.controller.te;
   const ReferenceTrajectory reference(scenario.reference, scenario.robot,
                                       scenario.simulation.duration, te);
   std::unique_ptr<Plant> plant = make_plant(scenario);
-  std::unique_ptr<Controller> controller = make_controller(scenario.controller, scenario.robot);
+  Controller* const controller = &law;
 
   std::vector<std::string> columns = base_columns;
   if (controller->command_level() == CommandLevel::jerk)
@@ -102,6 +108,12 @@ RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hoo
 RunResult simulate(const Scenario& scenario, const RunHooks& hooks) {
   RunResult result;
   static_cast<RunOutcome&>(result) = simulate(scenario, result.log, hooks);
+  return result;
+}
+
+RunResult simulate(const Scenario& scenario, Controller& controller, const RunHooks& hooks) {
+  RunResult result;
+  static_cast<RunOutcome&>(result) = simulate(scenario, controller, result.log, hooks);
   return result;
 }
 

@@ -11,8 +11,10 @@
 #include "skidpad/app/output_dir.hpp"
 #include "skidpad/app/run_output.hpp"
 #include "skidpad/app/scenario_io.hpp"
+#include "skidpad/app/version.hpp"
 #include "skidpad/study/sweep.hpp"
 #include "skidpad/study/sweep_store.hpp"
+#include "skidpad/mujoco/model_io.hpp"
 #include "skidpad/render/frame_writer.hpp"
 #include "skidpad/render/run_recorder.hpp"
 
@@ -204,6 +206,8 @@ void add_sweep_commands(CLI::App& app, SweepCommands& c) {
   c.sweep->add_option("--mu-precision", o.mu_precision, "Bisection precision of mu* [-]")
       ->capture_default_str();
   c.sweep->add_flag("--force", o.force, "Replace a sweep with other arguments in --out");
+  c.sweep->add_flag("--dry-run", o.dry_run,
+                    "Check every argument and each run's scenario; run and write nothing");
 
   c.merge = app.add_subcommand("merge", "Join the shard directories of one sweep and find mu*");
   c.merge->add_option("dirs", c.merge_dirs, "Every shard's directory")->required();
@@ -222,6 +226,10 @@ int sweep_command(const SweepCommands& c) {
         *c.sweep ? run_sweep(o, std::cerr, tty)
                  : merge_sweeps({c.merge_dirs.begin(), c.merge_dirs.end()}, o.out, o.jobs,
                                 o.force, std::cerr, tty);
+    if (o.dry_run) {
+      std::cout << r.summary;
+      return ok;
+    }
     std::string files;
     for (const std::string& f : r.files) files += (files.empty() ? "" : ",") + f;
     std::cout << r.summary << "skidpad: " << r.rows << " rows (" << r.ran << " run now, "
@@ -280,6 +288,7 @@ int main(int argc, char** argv) {
                "Exit status: 0 done, 1 internal error, 2 bad input, 3 run diverged, "
                "4 output not written."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", version_line(), "Print skidpad's and MuJoCo's versions");
   RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run one scenario and write its log, metrics and figure");
   run_cmd->add_option("scenario", run.scenario, "Scenario file (TOML)")->required();
@@ -310,6 +319,11 @@ int main(int argc, char** argv) {
     std::cerr << "skidpad: " << e.what() << " (see skidpad --help)\n";
     return bad_input;
   }
+  // A scenario not found from the working directory may be one of the installed ones.
+  auto find = [](const std::filesystem::path& f) { return f.empty() ? f : resolve_data_path(f); };
+  run.scenario = find(run.scenario).string();
+  compare.options.scenario = find(compare.options.scenario);
+  sweep.options.scenario = find(sweep.options.scenario);
   try {
     if (*run_cmd) return run_command(run);
     if (*frames_cmd) return render_frames_command(frames);

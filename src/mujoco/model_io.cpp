@@ -1,15 +1,58 @@
 #include "skidpad/mujoco/model_io.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
+#include <string_view>
 
 namespace skidpad {
 
-std::filesystem::path resolve_model_path(const std::string& model) {
-  const std::filesystem::path path(model);
+namespace {
+
+// The file of the binary holding this code: the executable, or the shared object (the
+// Python module) it was linked into.
+std::filesystem::path this_binary() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&this_binary), &info) && info.dli_fname &&
+      std::string_view(info.dli_fname).find(".so") != std::string_view::npos)
+    return info.dli_fname;
+  return "/proc/self/exe";
+}
+
+std::filesystem::path real_path(const std::filesystem::path& p) {
+  std::error_code ec;
+  const auto c = std::filesystem::weakly_canonical(p, ec);
+  return ec ? p : c;
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> data_dirs() {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("SKIDPAD_DATA_DIR"); env && *env) dirs.emplace_back(env);
+  const fs::path binary = real_path(this_binary());
+  dirs.push_back(binary.parent_path().parent_path() / "share" / "skidpad");  // <prefix>/bin/x
+  const fs::path rel = binary.lexically_relative(real_path(SKIDPAD_BINARY_DIR));
+  const bool in_build = !rel.empty() && *rel.begin() != "..";
+  dirs.emplace_back(in_build ? SKIDPAD_SOURCE_DIR : SKIDPAD_INSTALL_DATADIR);
+  dirs.emplace_back(in_build ? SKIDPAD_INSTALL_DATADIR : SKIDPAD_SOURCE_DIR);
+  std::error_code ec;
+  std::erase_if(dirs, [&](const fs::path& d) { return !fs::is_directory(d / "models", ec); });
+  return dirs;
+}
+
+std::filesystem::path resolve_data_path(const std::filesystem::path& path) {
   if (path.is_absolute() || std::filesystem::exists(path)) return path;
-  const std::filesystem::path in_source = std::filesystem::path(SKIDPAD_SOURCE_DIR) / path;
-  return std::filesystem::exists(in_source) ? in_source : path;
+  for (const auto& dir : data_dirs())
+    if (std::filesystem::exists(dir / path)) return dir / path;
+  return path;
+}
+
+std::filesystem::path resolve_model_path(const std::string& model) {
+  return resolve_data_path(model);
 }
 
 ModelPtr load_model(const std::filesystem::path& file) {

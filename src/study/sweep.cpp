@@ -450,6 +450,17 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
 
 SweepReport run_sweep(const SweepOptions& options, std::ostream& progress, bool tty) {
   const Plan p = make_plan(options);
+  if (options.dry_run) {
+    SweepReport r;
+    r.dir = p.out;
+    r.rows = p.shard ? p.grid.points(*p.shard).size() : p.grid.size();
+    r.summary = "dry run: " + std::to_string(r.rows) + " grid runs (" +
+                std::to_string(p.grid.groups()) + " groups x " +
+                std::to_string(p.grid.mu().size()) + " frictions" +
+                (p.shard ? ", shard " + p.shard->text() : std::string()) +
+                "), arguments valid; nothing run or written\n";
+    return r;
+  }
   SweepStore store(p.out, p.args, p.keys, options.force);
   return execute(p, store, progress, tty);
 }

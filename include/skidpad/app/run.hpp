@@ -41,4 +41,10 @@ RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hoo
 // The same run with its log kept in memory.
 RunResult simulate(const Scenario& scenario, const RunHooks& hooks = {});
 
+// Both with a controller of the caller's own (a law written in C++ outside skidpad, or in
+// Python) in place of scenario.controller's type; controller.te still sets the sampling.
+RunOutcome simulate(const Scenario& scenario, Controller& controller, LogSink& sink,
+                    const RunHooks& hooks = {});
+RunResult simulate(const Scenario& scenario, Controller& controller, const RunHooks& hooks = {});
+
 }  // namespace skidpad

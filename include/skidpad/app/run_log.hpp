@@ -30,6 +30,8 @@ class RunLog final : public LogSink {
   std::span<const double> row(std::size_t r) const {
     return {values_.data() + r * columns_.size(), columns_.size()};
   }
+  // Every value, row-major: rows() x columns().size() (views without copies, the Python API).
+  std::span<const double> values() const { return values_; }
   // Index of a column, or -1 when the log has none of that name.
   int index(const std::string& column) const;
   // The whole column; empty when absent.

@@ -33,6 +33,8 @@ struct SweepOptions {
   unsigned jobs = 0;                     // worker processes at once; 0: every available core
   std::filesystem::path out;             // empty: sweeps/<scenario name>
   bool force = false;                    // replace a directory holding another sweep
+  bool dry_run = false;                  // check everything and describe the plan; run nothing,
+                                         // write nothing (scripts/slurm-sweep.sh before sbatch)
 };
 
 struct SweepReport {
@@ -44,7 +46,8 @@ struct SweepReport {
   std::string summary;             // the mu* table, or for a shard how to finish it
 };
 
-// Runs or resumes the sweep. Progress goes to `progress`, redrawn in place when `tty`.
+// Runs or resumes the sweep (with dry_run: only plans it, summary saying what it would run).
+// Progress goes to `progress`, redrawn in place when `tty`.
 // Throws InputError (bad arguments, a refused directory) and SweepWriteError.
 SweepReport run_sweep(const SweepOptions& options, std::ostream& progress, bool tty);
 
