@@ -162,6 +162,13 @@ struct NullBuffer : std::streambuf {
   int overflow(int c) override { return c; }
 };
 
+py::dict report_dict(const SweepReport& r) {
+  py::dict d;
+  d["dir"] = r.dir, d["rows"] = r.rows, d["ran"] = r.ran, d["failed"] = r.failed;
+  d["files"] = r.files, d["summary"] = r.summary;
+  return d;
+}
+
 py::dict sweep(const SweepOptions& o, bool progress) {
   SweepReport r;
   {
@@ -170,10 +177,7 @@ py::dict sweep(const SweepOptions& o, bool progress) {
     std::ostream quiet(&null);
     r = run_sweep(o, progress ? std::cerr : quiet, false);
   }
-  py::dict d;
-  d["dir"] = r.dir, d["rows"] = r.rows, d["ran"] = r.ran, d["failed"] = r.failed;
-  d["files"] = r.files, d["summary"] = r.summary;
-  return d;
+  return report_dict(r);
 }
 
 py::dict merge(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out,
@@ -185,10 +189,7 @@ py::dict merge(const std::vector<std::filesystem::path>& dirs, const std::filesy
     std::ostream quiet(&null);
     r = merge_sweeps(dirs, out, jobs, force, quiet, false);
   }
-  py::dict d;
-  d["dir"] = r.dir, d["rows"] = r.rows, d["ran"] = r.ran, d["failed"] = r.failed;
-  d["files"] = r.files, d["summary"] = r.summary;
-  return d;
+  return report_dict(r);
 }
 
 py::dict compare(const CompareOptions& o) {

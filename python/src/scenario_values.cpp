@@ -191,7 +191,9 @@ const std::map<std::string, Getter>& getters() {
 
 py::object scenario_value(const Scenario& s, const std::string& key) {
   const auto it = getters().find(key);
-  if (it == getters().end()) throw std::out_of_range("no value for scenario key " + key);
+  if (it == getters().end())  // a key added to scenario_io.cpp needs its getter here too
+    throw std::out_of_range("python/src/scenario_values.cpp has no getter for the scenario key '" +
+                            key + "': add one beside the others");
   return it->second(s);
 }
 

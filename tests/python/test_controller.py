@@ -105,25 +105,18 @@ def same_log(a, b):
 
 
 @pytest.mark.parametrize("plant", ["paper", "mujoco"])
-def test_python_twisting_is_the_cpp_law_bit_for_bit(plant):
+@pytest.mark.parametrize("law, cpp_type, name, level_column", [
+    (Twisting, "twisting", "py-twisting", "w1_mps3"),
+    (Kanayama, "kanayama", "Kanayama", "v_y_cmd_mps")])
+def test_python_law_is_the_cpp_law_bit_for_bit(law, cpp_type, name, level_column, plant):
     s = skidpad.Scenario.load(scenario("paper-circle"),
                               set={"simulation.plant": plant, "simulation.duration": 16})
-    cpp = skidpad.run(s, controller="twisting")
-    py = skidpad.run(s, controller=Twisting(s))
-    assert py.controller == "py-twisting" and py.status == cpp.status == "ok"
+    cpp = skidpad.run(s, controller=cpp_type)
+    py = skidpad.run(s, controller=law(s))
+    assert py.controller == name and py.status == cpp.status == "ok"
+    assert level_column in py.log
     same_log(py, cpp)
     assert py.metrics["position_error_m"] == cpp.metrics["position_error_m"]
-
-
-@pytest.mark.parametrize("plant", ["paper", "mujoco"])
-def test_python_kanayama_is_the_cpp_law_bit_for_bit(plant):
-    s = skidpad.Scenario.load(scenario("paper-circle"),
-                              set={"simulation.plant": plant, "simulation.duration": 16})
-    cpp = skidpad.run(s, controller="kanayama")
-    py = skidpad.run(s, controller=Kanayama(s))
-    assert py.controller == "Kanayama" and py.status == "ok"
-    assert "v_y_cmd_mps" in py.log
-    same_log(py, cpp)
 
 
 def test_the_gil_is_released_while_cpp_runs():
