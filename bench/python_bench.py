@@ -11,6 +11,8 @@ baseline, repetitions interleaved in a shuffled order (fixed seed), medians repo
   python_mem skidpad.run(..., plant="mujoco"): no files, the log as numpy views
   cpp_law    the C++ twisting law, no files, paper plant / MuJoCo
   py_law     the twisting law in Python (tests/python/test_controller.py), the same runs
+  cpp_zero   a C++ law returning zero jerk (the extension's _ZeroController), no files
+  py_zero    the same law in Python: the difference is the cost of calling into Python
 """
 
 import argparse
@@ -52,16 +54,25 @@ def main():
     def python_mem():
         skidpad.run(mujoco)
 
-    def law(scenario, plant, in_python):
+    class Zero(skidpad.Controller):
+        def step(self, t, body, ref):
+            return skidpad.Command((0.0, 0.0))
+
+    def law(scenario, plant, make):
         def go():
-            r = skidpad.run(scenario, controller=Twisting(scenario) if in_python else None)
+            r = skidpad.run(scenario, controller=make(scenario))
             steps[plant] = len(r.log["t_s"])
         return go
 
     cases = {"cli": cli, "python": python, "python_mem": python_mem,
-             "cpp_law_paper": law(paper, "paper", False), "py_law_paper": law(paper, "paper", True),
-             "cpp_law_mujoco": law(mujoco, "mujoco", False),
-             "py_law_mujoco": law(mujoco, "mujoco", True)}
+             "cpp_law_paper": law(paper, "paper", lambda s: None),
+             "py_law_paper": law(paper, "paper", Twisting),
+             "cpp_law_mujoco": law(mujoco, "mujoco", lambda s: None),
+             "py_law_mujoco": law(mujoco, "mujoco", Twisting),
+             "cpp_zero_paper": law(paper, "paper", lambda s: skidpad._skidpad._ZeroController()),
+             "py_zero_paper": law(paper, "paper", lambda s: Zero()),
+             "cpp_zero_mujoco": law(mujoco, "mujoco", lambda s: skidpad._skidpad._ZeroController()),
+             "py_zero_mujoco": law(mujoco, "mujoco", lambda s: Zero())}
     for f in cases.values():  # warm: caches, the model file, gnuplot
         f()
     order = [name for name in cases for _ in range(a.repetitions)]
@@ -80,9 +91,11 @@ def main():
     print(f"python_mem / cli               = {med['python_mem'] / med['cli']:.3f}")
     for plant in ("paper", "mujoco"):
         extra = med[f"py_law_{plant}"] - med[f"cpp_law_{plant}"]
+        call = med[f"py_zero_{plant}"] - med[f"cpp_zero_{plant}"]
         print(f"Python controller, {plant:6s} plant: +{extra / steps[plant] * 1e6:.2f} us a step "
               f"over the C++ law ({steps[plant]} steps; "
-              f"{med[f'py_law_{plant}'] / med[f'cpp_law_{plant}']:.2f}x the run)")
+              f"{med[f'py_law_{plant}'] / med[f'cpp_law_{plant}']:.2f}x the run), of which the "
+              f"call into Python +{call / steps[plant] * 1e6:.2f} us")
 
 
 if __name__ == "__main__":

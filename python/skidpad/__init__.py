@@ -175,7 +175,7 @@ def run(scenario, plant=None, controller=None, render=None, out=None, set=None):
     if plant is not None:
         extra.append(f"simulation.plant={_toml(plant)}")
     law = None
-    if isinstance(controller, Controller):
+    if isinstance(controller, _skidpad._ControllerBase):
         law = controller
     elif controller is not None:
         extra.append(f"controller.type={_toml(controller)}")

@@ -95,6 +95,16 @@ class PyController : public Controller {
   py::function step_;
 };
 
+// The cheapest C++ law, zero jerk: the baseline for the cost of a Python step
+// (bench/python_bench.py).
+class ZeroController final : public Controller {
+ public:
+  std::string name() const override { return "zero"; }
+
+ private:
+  ControllerOutput do_step(const ControllerInput&) override { return {}; }
+};
+
 // A finished run, kept whole so that the log's columns can be numpy views into it.
 struct RunOutput {
   RunResult run;
@@ -103,7 +113,7 @@ struct RunOutput {
   std::size_t frames = 0;
 };
 
-std::shared_ptr<RunOutput> run(const LoadedScenario& sc, PyController* controller, bool render,
+std::shared_ptr<RunOutput> run(const LoadedScenario& sc, Controller* controller, bool render,
                                const std::optional<std::filesystem::path>& out) {
   const Scenario& s = sc.scenario;
   std::optional<RunRecorder> recorder;
@@ -117,7 +127,7 @@ std::shared_ptr<RunOutput> run(const LoadedScenario& sc, PyController* controlle
       throw InputError(sc.file.string() + ": " + e.what());
     }
   }
-  if (controller) controller->prepare();
+  if (auto* p = dynamic_cast<PyController*>(controller)) p->prepare();
   auto result = std::make_shared<RunOutput>();
   {
     py::gil_scoped_release release;
@@ -291,6 +301,7 @@ PYBIND11_MODULE(_skidpad, m) {
                                        "Subclass with step(self, t, body, ref) -> Command; class "
                                        "attributes level (\"jerk\" or \"velocity\") and name")
       .def(py::init<>());
+  py::class_<ZeroController, Controller>(m, "_ZeroController").def(py::init<>());
 
   py::class_<RunOutput, std::shared_ptr<RunOutput>>(m, "_RunOutput")
       .def_property_readonly("status", [](const RunOutput& r) { return r.status; })
