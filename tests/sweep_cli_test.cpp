@@ -236,6 +236,18 @@ TEST_F(SweepCli, BadInputGetsOneLineExitTwoAndNoDirectory) {
   EXPECT_FALSE(fs::exists(dir_ / "sweeps"));
 }
 
+TEST_F(SweepCli, DryRunChecksEverythingAndWritesNothing) {
+  const Outcome o = run("sweep circle.toml --mu 0.1,0.5,0.9 --controller twisting,qc3 "
+                        "--vary robot.m=20,30 --shard 2/4 --out result --dry-run");
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_EQ(o.out, "dry run: 3 grid runs (4 groups x 3 frictions, shard 2/4), arguments valid; "
+                   "nothing run or written\n");
+  expect_bad_input("sweep circle.toml --mu 0.1,0.5 --set metrics.settle_time=5 --dry-run",
+                   "must be below simulation.duration");
+  EXPECT_FALSE(fs::exists(dir_ / "result"));
+  EXPECT_FALSE(fs::exists(dir_ / "sweeps"));
+}
+
 TEST_F(SweepCli, ADirectoryHoldingAnotherSweepIsRefusedUnlessForced) {
   ASSERT_EQ(run("sweep circle.toml --mu 0.3,0.5 --out result").status, 0);
   std::map<std::string, std::string> before;
