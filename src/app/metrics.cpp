@@ -234,6 +234,7 @@ Metrics MetricsAccumulator::finish(const RunOutcome& run) {
   Metrics m;
   m.status = run.status == RunStatus::ok ? "ok" : "diverged";
   m.mu_req = run.mu_req;
+  m.mu_phys = run.mu_phys;
   if (S.n == 0) return m;
   m.duration = S.t_last;
   for (int i = 0; i < 6; ++i) m.errors[error_columns[i]] = S.error_stats[i].result();
@@ -319,6 +320,7 @@ std::string metrics_json(const Metrics& m, const RunOutcome& run, const Scenario
   j["w_tilde_hf_power_m2ps6"] = m.w_hf_power;
   j["w_tilde_hf_power_settled_m2ps6"] = m.w_hf_power_settled;
   j["mu_req"] = m.mu_req;
+  if (m.mu_phys) j["mu_phys"] = *m.mu_phys;
   for (const auto& [name, v] : m.plant) j["plant_metrics"][name] = v;
   return j.dump(2) + "\n";
 }

@@ -35,7 +35,9 @@ const char* non_finite(const BodyState& b) {
 std::unique_ptr<Plant> make_plant(const Scenario& s) {
   if (s.simulation.plant == PlantKind::mujoco) {
     try {  // a model that cannot load or lacks a named element is bad input
-      return std::make_unique<MujocoPlant>(s.mujoco, s.robot, s.initial, s.controller.te);
+      MujocoConfig mujoco = s.mujoco;  // traction on by default for the cascade tracker
+      mujoco.traction = mujoco.traction.value_or(s.controller.type == "cascade");
+      return std::make_unique<MujocoPlant>(mujoco, s.robot, s.initial, s.controller.te);
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
@@ -65,6 +67,8 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
   RunOutcome result;
   result.controller = controller->name();
   result.mu_req = reference.max_acceleration() / g;
+  if (const auto support = plant->support())
+    result.mu_phys = physical_friction(*support, reference, scenario.robot.l);
   if (hooks.on_start) hooks.on_start(*plant, reference);
 
   const auto samples = reference.samples().size();

@@ -195,6 +195,24 @@ const std::map<std::string, Setter>& key_table() {
     t["controller.kanayama.Kx"] = num([](Scenario& s) -> double& { return s.controller.kanayama.Kx; });
     t["controller.kanayama.Ky"] = num([](Scenario& s) -> double& { return s.controller.kanayama.Ky; });
     t["controller.kanayama.Ktheta"] = num([](Scenario& s) -> double& { return s.controller.kanayama.Ktheta; });
+    // [controller.cascade]; controller.mu_design
+    t["controller.cascade.Kx"] = num([](Scenario& s) -> double& { return s.controller.cascade.outer.Kx; });
+    t["controller.cascade.Ky"] = num([](Scenario& s) -> double& { return s.controller.cascade.outer.Ky; });
+    t["controller.cascade.Ktheta"] = num([](Scenario& s) -> double& { return s.controller.cascade.outer.Ktheta; });
+    t["controller.cascade.lambda_m"] = pair([](Scenario& s, int i) -> double& { return s.controller.cascade.twisting[i].lambda_m; });
+    t["controller.cascade.lambda_M"] = pair([](Scenario& s, int i) -> double& { return s.controller.cascade.twisting[i].lambda_M; });
+    t["controller.cascade.inner"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      const std::string v = text(n, k);
+      std::string known;
+      for (std::size_t i = 0; i < cascade_inner_names.size(); ++i) {
+        if (v == cascade_inner_names[i]) return void(s.controller.cascade.inner = static_cast<CascadeInner>(i));
+        known += (i ? ", " : "") + std::string("\"") + cascade_inner_names[i] + "\"";
+      }
+      throw KeyError{k, "expected one of " + known + ", got \"" + v + "\""};
+    };
+    t["controller.mu_design"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      s.controller.mu_design = AccelerationBound{number(n, k)};
+    };
     // [simulation]
     t["simulation.duration"] = num([](Scenario& s) -> double& { return s.simulation.duration; });
     t["simulation.step"] = num([](Scenario& s) -> double& { return s.simulation.step; });
@@ -319,6 +337,16 @@ const std::map<std::string, Setter>& key_table() {
         s.mujoco.patches.push_back(p);
       }
     };
+    // [mujoco.traction]
+    t["mujoco.traction.enabled"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      const auto* b = n.as_boolean();
+      if (!b) throw KeyError{k, "expected true or false"};
+      s.mujoco.traction = b->get();
+    };
+    t["mujoco.traction.slip_max"] = num([](Scenario& s) -> double& { return s.mujoco.traction_gains.slip_max; });
+    t["mujoco.traction.k"] = num([](Scenario& s) -> double& { return s.mujoco.traction_gains.k; });
+    t["mujoco.traction.phi"] = num([](Scenario& s) -> double& { return s.mujoco.traction_gains.phi; });
+    t["mujoco.traction.v_min"] = num([](Scenario& s) -> double& { return s.mujoco.traction_gains.v_min; });
     // end of [mujoco] keys
     return t;
   }();

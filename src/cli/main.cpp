@@ -126,7 +126,9 @@ int run_command(const RunOptions& o) {
   else
     std::cout << "the run ends before metrics.settle_time = " << scenario.metrics.settle_time
               << " s; RMS position error " << m.position.rms << " m over the whole run";
-  std::cout << "; mu_req = " << m.mu_req << "\n"
+  std::cout << "; mu_req = " << m.mu_req;
+  if (m.mu_phys) std::cout << ", mu_phys = " << *m.mu_phys;
+  std::cout << "\n"
             << "skidpad: wrote " << out.string() << "/{log.csv,metrics.json,figure.png,figure.gp,figure.dat}\n";
   if (recorder)
     std::cout << "skidpad: rendered " << recorder->frames() << " frames into "

@@ -20,6 +20,7 @@ void ControllerConfig::validate() const {
     throw std::invalid_argument("controller.te: must be finite and > 0 (" + std::to_string(te) +
                                 ")");
   sliding.validate();
+  if (mu_design) mu_design->validate();
   for (const auto& [K, name] : {std::pair{K1, "K1"}, std::pair{K2, "K2"}})
     if (K && (!std::isfinite(*K) || *K <= 0.0))
       throw std::invalid_argument(std::string("controller.") + name +
@@ -35,6 +36,13 @@ void ControllerConfig::validate() const {
     for (int i = 0; i < 2; ++i) smc1[i].validate(channel_key("controller.smc1", i), te, smc1_K[i]);
   } else if (type == "kanayama") {
     kanayama.validate("controller.kanayama");
+  } else if (type == "cascade") {
+    cascade.validate("controller.cascade");
+    if (cascade.inner == CascadeInner::qc3)
+      for (int i = 0; i < 2; ++i) qc3[i].validate(channel_key("controller.qc3", i), qc3_C[i]);
+    if (cascade.inner == CascadeInner::super_twisting)
+      for (int i = 0; i < 2; ++i)
+        super_twisting[i].validate(channel_key("controller.super_twisting", i));
   } else {
     std::string known;
     for (const char* t : controller_types) known += (known.empty() ? "" : ", ") + std::string(t);
@@ -43,17 +51,27 @@ void ControllerConfig::validate() const {
   }
 }
 
-std::unique_ptr<Controller> make_controller(const ControllerConfig& config,
-                                            const RobotParams& robot) {
-  config.validate();
-  const auto& c = config;
+namespace {
+std::unique_ptr<Controller> make_law(const ControllerConfig& c, const RobotParams& robot) {
   if (c.type == "twisting") return std::make_unique<TwistingController>(c, robot);
   if (c.type == "twisting-implicit") return std::make_unique<TwistingImplicitController>(c, robot);
   if (c.type == "qc3") return std::make_unique<Qc3Controller>(c.sliding, c.qc3, c.te, robot);
   if (c.type == "super-twisting")
     return std::make_unique<SuperTwistingController>(c.sliding, c.super_twisting, c.te, robot);
   if (c.type == "smc1") return std::make_unique<Smc1Controller>(c.sliding, c.smc1, c.te, robot);
+  if (c.type == "cascade")
+    return std::make_unique<CascadeController>(c.cascade, c.qc3, c.super_twisting, c.te, robot);
   return std::make_unique<KanayamaController>(c.kanayama, robot);
+}
+}  // namespace
+
+std::unique_ptr<Controller> make_controller(const ControllerConfig& config,
+                                            const RobotParams& robot) {
+  config.validate();
+  std::unique_ptr<Controller> law = make_law(config, robot);
+  if (!config.mu_design) return law;
+  return std::make_unique<AccelerationBounded>(std::move(law), *config.mu_design, config.te,
+                                               robot);
 }
 
 }  // namespace skidpad

@@ -99,6 +99,7 @@ void MujocoConfig::validate() const {
   require_non_negative("mujoco.noise_velocity", noise.velocity);
   require_non_negative("mujoco.noise_gyro", noise.gyro);
   require_non_negative("mujoco.noise_wheel", noise.wheel);
+  traction_gains.validate("mujoco.traction", timestep);
 }
 
 double MujocoConfig::mu_at(double px, double py) const {

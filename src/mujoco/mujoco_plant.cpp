@@ -179,6 +179,7 @@ void MujocoPlant::configure(const RobotParams& robot) {
   }
   drive_ = DriveParams{mass, first_moment / mass, I_N, I_w, h, r, l_, damping};
   drive_.validate();
+  if (config_.traction.value_or(false)) slip_.emplace(config_.traction_gains, r, I_w);
 }
 
 void MujocoPlant::place(const BodyState& initial) {
@@ -236,6 +237,17 @@ void MujocoPlant::place(const BodyState& initial) {
                                 g * std::sin(config_.slope) * std::sin(config_.slope_direction),
                                 -g * std::cos(config_.slope));
   mju_copy3(m->opt.gravity, gravity.data());
+  // The support geometry at rest (floor z = 0), for mu_phys.
+  const Eigen::Vector3d p_WN = vec(d->site_xpos + 3 * site_N_);
+  support_ = SupportModel{drive_.mass,
+                          drive_.b,
+                          d->subtree_com[3 * chassis_ + 2],
+                          (vec(d->geom_xpos + 3 * caster_geom_) - p_WN).head<2>().dot(
+                              e_l(initial.theta)),
+                          drive_.h,
+                          drive_.I_N - drive_.mass * drive_.b * drive_.b,
+                          gravity.head<2>(),
+                          -gravity.z()};
   d->time = 0.0;
   steps_ = 0;
   a_c_ = {initial.a_y, initial.a_theta};
@@ -263,7 +275,6 @@ void MujocoPlant::apply_friction_map() {
 
 Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const SensorReading& reading,
                                          double dt) {
-  const double limit = config_.torque_limit;  // [N m]
   const Eigen::Vector2d& omega = reading.omega;
   if (command.level == CommandLevel::jerk) {
     const BodyState b = body_state(reading, l_, estimator_.state().theta);
@@ -271,7 +282,7 @@ Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const SensorRea
     // a_c at the middle of the step: the torque realises the step's mean acceleration.
     const Eigen::Vector2d tau =
         wheel_torques(drive_, s, omega, a_c_ + 0.5 * dt * command.u);
-    const Eigen::Vector2d held = tau.cwiseMax(-limit).cwiseMin(limit);
+    const Eigen::Vector2d held = realisable(tau, reading, dt);
     if (held == tau)
       a_c_ += dt * command.u;
     else
@@ -281,10 +292,25 @@ Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const SensorRea
   const Eigen::Vector2d error =
       rolling_wheel_speeds(drive_, {0.0, command.u.x(), command.u.y()}) - omega;  // [rad/s]
   const Eigen::Vector2d tau = config_.wheel_kp * error + config_.wheel_ki * pi_integral_;
-  const Eigen::Vector2d held = tau.cwiseMax(-limit).cwiseMin(limit);
+  const Eigen::Vector2d held = realisable(tau, reading, dt);
   for (int side = 0; side < 2; ++side)  // integrate unless it would deepen the saturation
     if (held[side] == tau[side] || error[side] * tau[side] < 0.0)
       pi_integral_[side] += dt * error[side];
+  return held;
+}
+
+Eigen::Vector2d MujocoPlant::realisable(const Eigen::Vector2d& tau, const SensorReading& reading,
+                                        double dt) {
+  const double limit = config_.torque_limit;  // [N m]
+  if (!slip_) return tau.cwiseMax(-limit).cwiseMin(limit);
+  // Ground speed of each wheel centre along the heading, from the sensors (never the truth).
+  const BodyState b = body_state(reading, l_, estimator_.state().theta);
+  const DriveState s{b.v_x, b.v_y, b.v_theta};
+  const Eigen::Vector2d v_g = drive_.r * rolling_wheel_speeds(drive_, s);  // [m/s]
+  const Eigen::Vector2d sigma = drive_.r * reading.omega - v_g;            // slip [m/s]
+  const Eigen::Vector2d held =
+      slip_->limit(tau, sigma, v_g, dt).cwiseMax(-limit).cwiseMin(limit);
+  slip_->record(held, sigma);
   return held;
 }
 

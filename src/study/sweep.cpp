@@ -226,7 +226,8 @@ void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& row
 struct Critical {
   GridCritical grid;
   std::optional<Bisection> bisection;
-  std::optional<double> mu_req;  // [-]
+  std::optional<double> mu_req;   // [-]
+  std::optional<double> mu_phys;  // [-]
   std::optional<double> mu_star() const {
     if (bisection) return bisection->hi();
     return grid.hi;
@@ -241,6 +242,7 @@ std::vector<Critical> grid_criticals(const Plan& p, const std::vector<SweepRow>&
     if (r.refine) continue;
     mu_pass[r.group].push_back({r.mu, r.passes()});
     if (!c[r.group].mu_req) c[r.group].mu_req = r.mu_req;
+    if (!c[r.group].mu_phys) c[r.group].mu_phys = r.mu_phys;
   }
   for (std::size_t g = 0; g < c.size(); ++g) {
     c[g].grid = grid_critical(mu_pass[g]);
@@ -301,9 +303,10 @@ ordered_json optional_json(const std::optional<double>& x) {
   return x ? ordered_json(*x) : ordered_json(nullptr);
 }
 
-std::optional<double> ratio(const Critical& c) {
-  if (!c.mu_star() || !c.mu_req || !(*c.mu_req > 0.0)) return std::nullopt;
-  return *c.mu_star() / *c.mu_req;
+// mu* over a limit (mu_req, mu_phys), when both exist.
+std::optional<double> ratio(const Critical& c, const std::optional<double>& limit) {
+  if (!c.mu_star() || !limit || !(*limit > 0.0)) return std::nullopt;
+  return *c.mu_star() / *limit;
 }
 
 ordered_json critical_json(const Plan& p, const std::vector<Critical>& criticals) {
@@ -318,7 +321,9 @@ ordered_json critical_json(const Plan& p, const std::vector<Critical>& criticals
     j["kind"] = kind_name(c.grid.kind);
     j["mu_star"] = optional_json(c.mu_star());
     j["mu_req"] = optional_json(c.mu_req);
-    j["mu_star_over_mu_req"] = optional_json(ratio(c));
+    j["mu_star_over_mu_req"] = optional_json(ratio(c, c.mu_req));
+    j["mu_phys"] = optional_json(c.mu_phys);
+    j["mu_star_over_mu_phys"] = optional_json(ratio(c, c.mu_phys));
     // The bracket mu* lies in: (lo fails, hi passes].
     j["lo"] = optional_json(c.bisection ? std::optional(c.bisection->lo()) : c.grid.lo);
     j["hi"] = optional_json(c.mu_star());
@@ -338,8 +343,9 @@ std::string summary_table(const Plan& p, const std::vector<Critical>& criticals)
   for (std::size_t g = 0; g < criticals.size(); ++g)
     width = std::max(width, group_title(p, g).size());
   char line[256];
-  std::snprintf(line, sizeof line, "  %-*s  %10s  %12s  %10s\n", static_cast<int>(width), "group",
-                "mu_req", "mu*", "mu*/mu_req");
+  std::snprintf(line, sizeof line, "  %-*s  %10s  %10s  %12s  %10s  %11s\n",
+                static_cast<int>(width), "group", "mu_req", "mu_phys", "mu*", "mu*/mu_req",
+                "mu*/mu_phys");
   t << line;
   const double mu_max = *std::max_element(p.grid.mu().begin(), p.grid.mu().end());
   auto text = [](const std::optional<double>& x) {
@@ -350,11 +356,14 @@ std::string summary_table(const Plan& p, const std::vector<Critical>& criticals)
   };
   for (std::size_t g = 0; g < criticals.size(); ++g) {
     const Critical& c = criticals[g];
-    std::string star = text(c.mu_star()), r = text(ratio(c));
-    if (c.grid.kind == CriticalKind::at_or_below_grid) star = "<= " + star, r = "<= " + r;
+    std::string star = text(c.mu_star()), r = text(ratio(c, c.mu_req)),
+                rp = text(ratio(c, c.mu_phys));
+    if (c.grid.kind == CriticalKind::at_or_below_grid)
+      star = "<= " + star, r = "<= " + r, rp = "<= " + rp;
     if (c.grid.kind == CriticalKind::not_reached) star = "> " + text(mu_max);
-    std::snprintf(line, sizeof line, "  %-*s  %10s  %12s  %10s%s\n", static_cast<int>(width),
-                  group_title(p, g).c_str(), text(c.mu_req).c_str(), star.c_str(), r.c_str(),
+    std::snprintf(line, sizeof line, "  %-*s  %10s  %10s  %12s  %10s  %11s%s\n",
+                  static_cast<int>(width), group_title(p, g).c_str(), text(c.mu_req).c_str(),
+                  text(c.mu_phys).c_str(), star.c_str(), r.c_str(), rp.c_str(),
                   c.grid.non_monotonic ? "  (passes below mu* too)" : "");
     t << line;
   }

@@ -29,6 +29,7 @@ const std::pair<const char*, Metric> metric_columns[] = {
     {"peak_slip_ratio", &SweepRow::peak_slip_ratio},
     {"max_tilt_rad", &SweepRow::max_tilt},
     {"mu_req", &SweepRow::mu_req},
+    {"mu_phys", &SweepRow::mu_phys},
 };
 
 const char* const status_names[] = {"ok", "lost_tracking", "tipped_over", "diverged", "error"};
@@ -79,6 +80,7 @@ bool SweepRow::operator<(const SweepRow& o) const {
 
 void classify(SweepRow& row, const RunResult& run, const Scenario& scenario, double tol) {
   row.mu_req = finite(run.mu_req);
+  if (run.mu_phys) row.mu_phys = finite(*run.mu_phys);
   if (run.status == RunStatus::diverged) {
     row.status = SweepStatus::diverged;
     row.failure = run.failure;

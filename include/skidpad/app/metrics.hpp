@@ -28,6 +28,7 @@ struct Metrics {
   double phi1_max_settled = 0.0, phi2_max_settled = 0.0;  // the same after settling
   double w1_tv_rate = 0.0, w2_tv_rate = 0.0;  // total variation of w~_i per second [m/s^4]
   double mu_req = 0.0;                 // max |a_ref| / g [-]
+  std::optional<double> mu_phys;       // RunResult::mu_phys [-]
   double w1_tv_rate_settled = 0.0, w2_tv_rate_settled = 0.0;  // the same after settling
   // Power of w~ above hf_cutoff (high_frequency_power, both channels summed) [(m/s^3)^2],
   // over the run and after settling; 0 when hf_cutoff is not below the Nyquist frequency.

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "skidpad/app/run_log.hpp"
@@ -20,6 +21,9 @@ struct RunOutcome {
   std::string failure;        // for diverged: which variable became non-finite, and when
   std::string controller;     // the controller's name
   double mu_req = 0.0;        // max |a| of M_r / g: the least friction the path needs [-]
+  // The least friction for the reference's wheel forces (core/friction_limit.hpp), on plants
+  // with wheel-ground friction [-].
+  std::optional<double> mu_phys;
 };
 
 // A run with its whole log in memory.

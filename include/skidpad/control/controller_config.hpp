@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "skidpad/control/acceleration_bound.hpp"
+#include "skidpad/control/cascade.hpp"
 #include "skidpad/control/controller.hpp"
 #include "skidpad/control/kanayama.hpp"
 #include "skidpad/control/qc3.hpp"
@@ -24,8 +26,8 @@ enum class SdotSource {
 };
 
 // The controller types make_controller knows.
-inline constexpr std::array<const char*, 6> controller_types = {
-    "twisting", "twisting-implicit", "qc3", "super-twisting", "smc1", "kanayama"};
+inline constexpr std::array<const char*, 7> controller_types = {
+    "twisting", "twisting-implicit", "qc3", "super-twisting", "smc1", "kanayama", "cascade"};
 
 struct ControllerConfig {
   std::string type = "twisting";  // one of controller_types
@@ -42,6 +44,9 @@ struct ControllerConfig {
   std::array<Smc1Gains, 2> smc1;                 // [controller.smc1] c, k, phi
   std::array<double, 2> smc1_K = {0.0, 0.0};     // stated bounds on |phi_i| [m/s^3], 0: none
   KanayamaGains kanayama;                        // [controller.kanayama] Kx, Ky, Ktheta
+  CascadeGains cascade;  // [controller.cascade] Kx, Ky, Ktheta, inner, lambda_m, lambda_M
+  // controller.mu_design: bounds the accelerations of any law's commands (unset: no bound).
+  std::optional<AccelerationBound> mu_design;
 
   // Throws std::invalid_argument("controller.<key>: ...") for an unknown type, or a bad
   // gain or violated inequality of the chosen type.

@@ -4,8 +4,11 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "skidpad/control/slip_control.hpp"
 
 namespace skidpad {
 
@@ -69,6 +72,10 @@ struct MujocoConfig {
   double wheel_kp = 10.0;       // velocity level: PI proportional gain [N m s/rad]
   double wheel_ki = 50.0;       // velocity level: PI integral gain [N m/rad]
   SensorNoise noise;
+  // [mujoco.traction]: wheel-slip control in the torque map (control/slip_control.hpp).
+  // enabled unset: on for controller.type = "cascade", off otherwise (resolved by make_plant).
+  std::optional<bool> traction;
+  SlipControlGains traction_gains;  // mujoco.traction.slip_max, k, phi, v_min
 
   // Throws std::invalid_argument("mujoco.<key>: problem (value)") for the first bad value.
   void validate() const;

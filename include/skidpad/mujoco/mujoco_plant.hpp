@@ -16,9 +16,11 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "skidpad/control/slip_control.hpp"
 #include "skidpad/control/wheel_torques.hpp"
 #include "skidpad/core/robot.hpp"
 #include "skidpad/mujoco/estimator.hpp"
@@ -62,6 +64,8 @@ class MujocoPlant final : public Plant {
     observer_ = std::move(observer);
   }
 
+  // Masses, centre-of-mass height and caster position of the robot at rest at t = 0.
+  std::optional<SupportModel> support() const override { return support_; }
   const DriveParams& drive() const { return drive_; }
   Eigen::Vector2d commanded_acceleration() const { return a_c_; }  // a_c [m/s^2]
   Eigen::Vector2d torques() const;                 // applied (left, right) [N m]
@@ -76,6 +80,8 @@ class MujocoPlant final : public Plant {
   void place(const BodyState& initial);
   void apply_friction_map();
   Eigen::Vector2d torques_for(const Command& command, const SensorReading& reading, double dt);
+  // tau through the slip controller (when on) and the torque limit [N m].
+  Eigen::Vector2d realisable(const Eigen::Vector2d& tau, const SensorReading& reading, double dt);
   // Adds each wheel's contact force (world frame [N]) of the last mj_step2 to sum[side].
   void add_contact_forces(Eigen::Vector3d (&sum)[2]) const;
   Eigen::Vector3d wheel_centre(int side) const;  // world [m], side 0 left, 1 right
@@ -91,6 +97,7 @@ class MujocoPlant final : public Plant {
   int actuator_[2] = {-1, -1}, caster_geom_ = -1;
   SensorLayout sensors_;
   DriveParams drive_;
+  SupportModel support_;
   // State beyond MuJoCo's.
   long long steps_ = 0;
   Eigen::Vector2d a_c_ = Eigen::Vector2d::Zero();          // commanded accelerations [m/s^2]
@@ -100,6 +107,7 @@ class MujocoPlant final : public Plant {
   Eigen::Vector3d contact_force_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   int bad_state_warnings_ = 0;
   double theta_truth_ = 0.0;  // last true heading, to unwrap the next [rad]
+  std::optional<SlipController> slip_;  // [mujoco.traction], when on
   Estimator estimator_;
   std::function<void(const mjModel*, const mjData*)> observer_;
 };

@@ -1,12 +1,14 @@
 #pragma once
 // The one run-time choice of plant: the paper's model (5), (6) or MuJoCo contact physics.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "skidpad/control/controller.hpp"
 #include "skidpad/core/body_state.hpp"
+#include "skidpad/core/friction_limit.hpp"
 
 namespace skidpad {
 
@@ -29,6 +31,8 @@ class Plant {
   // Plant-specific log columns ("name_unit"), and their values now, in that order.
   virtual std::vector<std::string> extra_columns() const { return {}; }
   virtual void extra_values(std::vector<double>& out) const { (void)out; }
+  // The support geometry that mu_phys needs, for plants with wheel-ground friction.
+  virtual std::optional<SupportModel> support() const { return std::nullopt; }
 };
 
 }  // namespace skidpad

@@ -49,6 +49,7 @@ struct SweepRow {
   std::optional<double> peak_slip_ratio;       // max |longitudinal slip ratio|, both wheels [-]
   std::optional<double> max_tilt;              // max tilt of the chassis from vertical [rad]
   std::optional<double> mu_req;                // max |a of M_r| / g [-]
+  std::optional<double> mu_phys;               // RunResult::mu_phys [-]
 
   // Sorting key: grid rows by point, then refine rows by group and step.
   bool operator<(const SweepRow& o) const;
