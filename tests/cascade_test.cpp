@@ -140,13 +140,13 @@ double follow_outer(const KanayamaGains& g, const Eigen::Vector3d& start, double
     r.v_thetar = kRobot.l * omega_r;
     const VelocityReference c = cascade_outer(g, kRobot, b, r);
     const Eigen::Vector3d e = posture_of_N(kRobot, tracking_errors(b, r));
-    const double V = 0.5 * std::log1p(e.x() * e.x() + e.y() * e.y()) + (1 - std::cos(e.z())) / g.Ky;
+    const double V = std::sqrt(1 + e.x() * e.x() + e.y() * e.y()) - 1 + (1 - std::cos(e.z())) / g.Ky;
     EXPECT_LE(V, V_prev + 1e-9) << "V rises at t = " << k * h;
     V_prev = V;
     norm = e.norm();
     // Bounded commands (header).
     EXPECT_LE(std::abs(c.v.x() - v_r * std::cos(e.z())), g.Kx + 1e-12);
-    EXPECT_LE(std::abs(c.v.y() / kRobot.l - omega_r), v_r * (g.Ky / 2 + g.Ktheta) + 1e-12);
+    EXPECT_LE(std::abs(c.v.y() / kRobot.l - omega_r), v_r * (g.Ky + g.Ktheta) + 1e-12);
     // Exact arcs for robot and reference over h.
     auto arc = [h](Eigen::Vector2d& p, double& th, double v, double w) {
       const double half = 0.5 * w * h;

@@ -90,12 +90,11 @@ VelocityReference cascade_outer(const KanayamaGains& g, const RobotParams& robot
   const Posture e{{p.x(), r1.x.v, r1.x.d}, {p.y(), r1.y.v, r1.y.d},
                   {p.z(), r1.theta.v, r1.theta.d}};
 
-  const Jet rho2 = Jet{1.0} + e.x * e.x + e.y * e.y;
-  const Jet inv_rho2 = inverse(rho2);
+  const Jet inv_rho = inverse(sqrt(Jet{1.0} + e.x * e.x + e.y * e.y));  // 1 / rho [1/m]
   const Jet v = ref_motion.v * cos(e.theta) + ref_motion.v_x * sin(e.theta) +
-                g.Kx * (e.x * sqrt(inv_rho2));
+                g.Kx * (e.x * inv_rho);
   const Jet omega = ref_motion.omega +
-                    ref_motion.v * (g.Ky * (e.y * inv_rho2) + g.Ktheta * sin(e.theta));
+                    ref_motion.v * (g.Ky * (e.y * inv_rho) + g.Ktheta * sin(e.theta));
   VelocityReference out;
   out.v = {v.v, l * omega.v};
   out.dv = {v.d, l * omega.d};

@@ -8,13 +8,14 @@
 // and the reference's skid fed forward. Posture of N_r seen from N in the robot frame:
 // e_x ahead, e_y to the left [m], e_theta = theta_r - theta [rad]; rho = sqrt(1 + e_x^2 + e_y^2):
 //   v*     = v_r cos e_theta + v_xr sin e_theta + Kx e_x / rho                 [m/s]
-//   omega* = omega_r + v_r (Ky e_y / rho^2 + Ktheta sin e_theta)                 [rad/s]
+//   omega* = omega_r + v_r (Ky e_y / rho + Ktheta sin e_theta)                   [rad/s]
 // (v_r = v_yr, omega_r = v_thetar / l, v_xr the reference's lateral skid to the right.) With
-// V = ln(rho^2) / 2 + (1 - cos e_theta) / Ky and v = v*, omega = omega*:
-//   dV/dt = -Kx e_x^2 / rho^3 - v_r Ktheta sin^2 e_theta / Ky + e_y (v_x - v_xr cos e_theta) / rho^2,
+// V = rho - 1 + (1 - cos e_theta) / Ky (radially unbounded; rho's 1 is 1 m^2) and
+// v = v*, omega = omega*:
+//   dV/dt = -Kx e_x^2 / rho^2 - v_r Ktheta sin^2 e_theta / Ky + e_y (v_x - v_xr cos e_theta) / rho,
 // the last term the skid mismatch (zero once v_x = v_xr). Near zero this is Kanayama's law;
 // far away the commands stay within |v* - v_r cos e_theta - v_xr sin e_theta| <= Kx and
-// |omega* - omega_r| <= v_r (Ky / 2 + Ktheta).
+// |omega* - omega_r| <= v_r (Ky + Ktheta).
 //
 // Posture rates (robot N: speed v, yaw rate omega, skid v_x to the right):
 //   de_x/dt     = omega e_y + v_r cos e_theta + v_xr sin e_theta - v
@@ -52,10 +53,11 @@ inline constexpr std::array<const char*, 4> cascade_inner_names = {
     "twisting", "twisting-implicit", "qc3", "super-twisting"};
 
 struct CascadeGains {
-  KanayamaGains outer{1.0, 1.0, 2.0};  // Kx [1/s], Ky [1/m^2], Ktheta [1/m]
+  // Kx [1/s], Ky [1/m^2], Ktheta [1/m]; docs/controllers.md has the measurements behind them.
+  KanayamaGains outer{2.0, 3.0, 3.0};
   CascadeInner inner = CascadeInner::twisting;
   // Twisting gains of the inner law (twisting, twisting-implicit) per channel [m/s^3].
-  std::array<TwistingGains, 2> twisting = {TwistingGains{2.0, 16.0}, TwistingGains{2.0, 16.0}};
+  std::array<TwistingGains, 2> twisting = {TwistingGains{1.0, 16.0}, TwistingGains{1.0, 16.0}};
 
   // Throws std::invalid_argument("<key>.<field>: ...") (key "controller.cascade").
   void validate(std::string_view key) const;
