@@ -3,7 +3,8 @@
 // of the two is what the plant adds to the physics: sensors, torque mapping, friction map,
 // estimator, contact forces. BM_MujocoCircleRun is the whole closed loop of `skidpad run
 // scenarios/paper-circle.toml --plant mujoco` for the same 10 s (controller, reference,
-// logging; no file output). "sim_s" counts simulated seconds: as a rate, the real-time factor.
+// logging; no file output), BM_MujocoCircleRunCascadeTraction the same with the cascade
+// tracker and its traction control. "sim_s" counts simulated seconds: as a rate, the real-time factor.
 
 #include <benchmark/benchmark.h>
 
@@ -67,9 +68,10 @@ void BM_BareMjStep(benchmark::State& state) {
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_MujocoCircleRun(benchmark::State& state) {
+// The closed loop with the law given as "controller.type=..." (twisting: the paper's).
+void circle_run(benchmark::State& state, const char* type) {
   const Scenario s = load_scenario(std::string(SKIDPAD_SOURCE_DIR) + "/scenarios/paper-circle.toml",
-                                   {"simulation.plant=\"mujoco\"", "simulation.duration=10"});
+                                   {"simulation.plant=\"mujoco\"", "simulation.duration=10", type});
   for (auto _ : state) {
     RunResult r = simulate(s);
     benchmark::DoNotOptimize(r.log.rows());
@@ -77,7 +79,14 @@ void BM_MujocoCircleRun(benchmark::State& state) {
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+void BM_MujocoCircleRun(benchmark::State& state) { circle_run(state, "controller.type=\"twisting\""); }
+// The cascade tracker with traction control on (its default): the cost of both over twisting.
+void BM_MujocoCircleRunCascadeTraction(benchmark::State& state) {
+  circle_run(state, "controller.type=\"cascade\"");
+}
+
 BENCHMARK(BM_MujocoCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
+BENCHMARK(BM_MujocoCircleRunCascadeTraction)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_PlantAdvance)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> all_controllers = {
-    "twisting", "twisting-implicit", "qc3", "super-twisting", "smc1", "kanayama"};
+    "twisting", "twisting-implicit", "qc3", "super-twisting", "smc1", "kanayama", "cascade"};
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> fields;

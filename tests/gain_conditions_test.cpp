@@ -34,6 +34,13 @@ const Violation violations[] = {
     {"smc1", "controller.smc1.phi=0.01", "controller.smc1.phi", "te k / phi < 2"},
     {"smc1", "controller.smc1.K=6", "controller.smc1.k", "k > K"},
     {"kanayama", "controller.kanayama.Ky=-1", "controller.kanayama.Ky", "Ky > 0"},
+    {"cascade", "controller.cascade.Ky=-1", "controller.cascade.Ky", "Ky > 0"},
+    {"cascade", "controller.cascade.lambda_M=[16,0.5]", "controller.cascade[2].lambda_M",
+     "0 < lambda_m < lambda_M"},
+    {"cascade", "controller.cascade.inner=qc3 --set controller.qc3.L=15", "controller.qc3.L",
+     "L >= alpha + C"},
+    {"cascade", "simulation.plant=mujoco --set mujoco.traction.phi=0.001", "mujoco.traction.phi",
+     "dt k / phi < 2"},
 };
 
 class GainConditions : public test::CliTest {};

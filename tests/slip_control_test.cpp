@@ -1,6 +1,6 @@
 // Wheel-slip control on a single wheel against a Coulomb ground: I_w domega/dt = tau - r F,
-// F = clamp(k_t sigma, -mu N, mu N) (stiff grip until the friction limit, then sliding), the
-// wheel's share of mass m_w driven by F. Properties: a command within the grip passes
+// F = clamp(k_t sigma, -mu N, mu N), k_t = 400 N s/m (grip until the friction limit, then
+// sliding), the wheel's share of mass m_w driven by F. Properties: a command within the grip passes
 // untouched; a command that would spin the wheel is cut so the slip ratio stays within
 // slip_max (traction) and likewise when braking (anti-lock); the gains are checked.
 
@@ -40,7 +40,7 @@ Result drive(double tau_cmd, double v0, double mu, bool control) {
       slip.record(tau, {sigma, sigma});
     }
     out.untouched = out.untouched && tau.x() == tau_cmd;
-    const double F = std::clamp(4000.0 * sigma, -mu * N, mu * N);  // ground force [N]
+    const double F = std::clamp(400.0 * sigma, -mu * N, mu * N);  // ground force [N]
     omega += dt * (tau.x() - r * F) / I_w;
     v += dt * F / m_w;
     if (k >= 200)
