@@ -136,6 +136,17 @@ const std::map<std::string, Getter>& getters() {
     t["controller.kanayama.Kx"] = get([c](const Scenario& s) { return c(s).kanayama.Kx; });
     t["controller.kanayama.Ky"] = get([c](const Scenario& s) { return c(s).kanayama.Ky; });
     t["controller.kanayama.Ktheta"] = get([c](const Scenario& s) { return c(s).kanayama.Ktheta; });
+    t["controller.cascade.Kx"] = get([c](const Scenario& s) { return c(s).cascade.outer.Kx; });
+    t["controller.cascade.Ky"] = get([c](const Scenario& s) { return c(s).cascade.outer.Ky; });
+    t["controller.cascade.Ktheta"] = get([c](const Scenario& s) { return c(s).cascade.outer.Ktheta; });
+    t["controller.cascade.lambda_m"] = channels([c](const Scenario& s, int i) { return c(s).cascade.twisting[i].lambda_m; });
+    t["controller.cascade.lambda_M"] = channels([c](const Scenario& s, int i) { return c(s).cascade.twisting[i].lambda_M; });
+    t["controller.cascade.inner"] = get([c](const Scenario& s) {
+      return std::string(cascade_inner_names[static_cast<int>(c(s).cascade.inner)]);
+    });
+    t["controller.mu_design"] = [c](const Scenario& s) {
+      return c(s).mu_design ? py::object(py::float_(c(s).mu_design->mu_design)) : py::object(py::none());
+    };
     t["simulation.duration"] = get([](const Scenario& s) { return s.simulation.duration; });
     t["simulation.step"] = get([](const Scenario& s) { return s.simulation.step; });
     t["simulation.plant"] = get([](const Scenario& s) {
@@ -182,6 +193,13 @@ const std::map<std::string, Getter>& getters() {
     t["mujoco.noise_wheel"] = get([m](const Scenario& s) { return m(s).noise.wheel; });
     t["mujoco.noise_seed"] = get([m](const Scenario& s) { return m(s).noise.seed; });
     t["mujoco.patches"] = patches;
+    t["mujoco.traction.enabled"] = [m](const Scenario& s) {  // None: on for cascade only
+      return m(s).traction ? py::object(py::bool_(*m(s).traction)) : py::object(py::none());
+    };
+    t["mujoco.traction.slip_max"] = get([m](const Scenario& s) { return m(s).traction_gains.slip_max; });
+    t["mujoco.traction.k"] = get([m](const Scenario& s) { return m(s).traction_gains.k; });
+    t["mujoco.traction.phi"] = get([m](const Scenario& s) { return m(s).traction_gains.phi; });
+    t["mujoco.traction.v_min"] = get([m](const Scenario& s) { return m(s).traction_gains.v_min; });
     return t;
   }();
   return t;
