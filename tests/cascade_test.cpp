@@ -122,7 +122,6 @@ TEST(Cascade, ModelDerivativesMatchFiniteDifferences) {
 double follow_outer(const KanayamaGains& g, const Eigen::Vector3d& start, double v_r,
                     double omega_r, double duration) {
   const double h = 1e-3;
-  Motion ref{v_r, 0.0, 1.0, omega_r, 0.0, 1.0};
   Eigen::Vector2d p_WN(start.x(), start.y());
   double theta = start.z();
   double V_prev = INFINITY;
