@@ -132,8 +132,8 @@ TEST(SweepRow, CsvHasAHeaderAndQuotesText) {
   EXPECT_EQ(rows_csv({r}, {"robot.m"}),
             "kind,group,point,mu,controller,robot.m,status,rms_pos_m,max_pos_m,rms_theta_rad,"
             "max_theta_rad,convergence_time_s,torque_tv_rate_Nmps,energy_J,peak_slip_lat_mps,"
-            "peak_slip_ratio,max_tilt_rad,mu_req,failure\n"
-            "grid,1,4,0.1,twisting,30,lost_tracking,0.25,,,,,,,,,,,\"RMS 0.25 m, \"\"far\"\"\"\n");
+            "peak_slip_ratio,max_tilt_rad,mu_req,mu_phys,failure\n"
+            "grid,1,4,0.1,twisting,30,lost_tracking,0.25,,,,,,,,,,,,\"RMS 0.25 m, \"\"far\"\"\"\n");
 }
 
 TEST(SweepRow, SortsGridRowsByPointThenBisectionRowsByGroupAndStep) {
