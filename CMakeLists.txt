@@ -29,12 +29,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   list(APPEND SKIDPAD_WARNINGS -Wno-restrict)
 endif()
 
-# The library: one folder a layer. core/ and control/ are plain C++ and Eigen (no MuJoCo);
+# The library: one folder a layer. core/, control/ and estimation/ (sensor noise models, the
+# EKF) are plain C++ and Eigen (no MuJoCo);
 # plant/ holds the plant interface and the paper's plant; mujoco/ and render/ are the only
 # users of <mujoco/mujoco.h>; app/ is one run (scenario, log, metrics, figure); study/ is
 # what runs many (sweeps, merge, compare).
 file(GLOB SKIDPAD_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/control/*.cpp src/plant/*.cpp src/mujoco/*.cpp src/render/*.cpp
+  src/core/*.cpp src/control/*.cpp src/plant/*.cpp src/estimation/*.cpp src/mujoco/*.cpp src/render/*.cpp
   src/app/*.cpp src/study/*.cpp)
 add_library(skidpad ${SKIDPAD_SOURCES})
 add_library(skidpad::skidpad ALIAS skidpad)

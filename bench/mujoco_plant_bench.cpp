@@ -1,7 +1,9 @@
 // The MuJoCo plant advanced for 10 simulated seconds under a constant command, against a
 // bare loop of mj_step on the same compiled model for the same simulated time. The ratio
 // of the two is what the plant adds to the physics: sensors, torque mapping, friction map,
-// estimator, contact forces. BM_MujocoCircleRun is the whole closed loop of `skidpad run
+// estimator, contact forces. BM_PlantAdvance/1 and /2 run the lab and field sensors with the
+// EKF: their excess over BM_PlantAdvance/0 (the oracle) is the cost of sensors and EKF.
+// BM_MujocoCircleRun is the whole closed loop of `skidpad run
 // scenarios/paper-circle.toml --plant mujoco` for the same 10 s (controller, reference,
 // logging; no file output), BM_MujocoCircleRunCascadeTraction the same with the cascade
 // tracker and its traction control. "sim_s" counts simulated seconds: as a rate, the real-time factor.
@@ -34,11 +36,15 @@ BodyState start() {
   return s;
 }
 
+// The plant with the oracle's ideal sensors (0), or the lab (1) or field (2) sensors and the
+// EKF: the difference to the oracle's time is what the sensors and the EKF cost.
 void BM_PlantAdvance(benchmark::State& state) {
   const Command hold{CommandLevel::jerk, {0.0, 0.0}};
+  const SensorProfile profile = static_cast<SensorProfile>(state.range(0));
+  state.SetLabel(profile_name(profile));
   for (auto _ : state) {
     state.PauseTiming();
-    MujocoPlant plant(config(), RobotParams{}, start(), te);
+    MujocoPlant plant(config(), RobotParams{}, start(), te, sensor_profile(profile));
     std::vector<double> extra;
     state.ResumeTiming();
     for (int k = 0; k < samples; ++k) {
@@ -87,7 +93,7 @@ void BM_MujocoCircleRunCascadeTraction(benchmark::State& state) {
 
 BENCHMARK(BM_MujocoCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_MujocoCircleRunCascadeTraction)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
-BENCHMARK(BM_PlantAdvance)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
+BENCHMARK(BM_PlantAdvance)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 
 }  // namespace

@@ -83,6 +83,8 @@
             priority="1" rgba="0.2 0.2 0.2 1"/>
       <site name="N" pos="0 0 0" size="0.03" rgba="0 0 1 1"/>
       <site name="M" pos="0 0.2 0" size="0.03" rgba="1 0 0 1"/>
+      <!-- The position-fix antenna (GNSS) or mocap marker: 0.3 m above N, hidden (group 5). -->
+      <site name="antenna" pos="0 0 0.3" size="0.02" group="5" rgba="0 1 0 1"/>
 
       <!-- Hinge axis -x: a positive wheel speed rolls the robot forward (+y of the body). -->
       <body name="left_wheel" pos="-0.5 0 0">
@@ -117,5 +119,12 @@
     <gyro name="N_gyro" site="N"/>
     <jointvel name="left_omega" joint="left_wheel"/>
     <jointvel name="right_omega" joint="right_wheel"/>
+    <!-- A real robot's sensors (sensors.profile lab, field; noise in code): the IMU at N
+         (N_gyro and this accelerometer), the wheel encoders' angles, the fix site's pose. -->
+    <accelerometer name="N_acc" site="N"/>
+    <jointpos name="left_angle" joint="left_wheel"/>
+    <jointpos name="right_angle" joint="right_wheel"/>
+    <framepos name="antenna_pos" objtype="site" objname="antenna"/>
+    <framequat name="antenna_quat" objtype="site" objname="antenna"/>
   </sensor>
 </mujoco>

@@ -133,6 +133,10 @@ struct MetricsAccumulator::State {
   std::vector<double> w1_all, w2_all, tl_all, tr_all;  // for the high-frequency power
   double energy = 0.0;
   std::vector<double> peak;
+  // The estimator's columns (est_err_pos_m, est_err_theta_rad, est_err_vx_mps, nees), if any.
+  int est_pos = -1, est_theta = -1, est_vx = -1, nees = -1;
+  StatsSum est_pos_stats, est_theta_stats, est_vx_stats;
+  double nees_sum = 0.0, nees_sum_settled = 0.0;
 
   double tv_rate(double tv, double t0, std::size_t k0) const {
     return k0 + 1 >= n ? 0.0 : tv / (t_last - t0);
@@ -167,6 +171,9 @@ void MetricsAccumulator::begin(const std::vector<std::string>& columns, std::siz
   for (const char* c : peak_columns)
     if (find(c) >= 0) S.peaks.emplace_back(c, find(c));
   S.peak.assign(S.peaks.size(), 0.0);
+  S.est_pos = find("est_err_pos_m"), S.est_theta = find("est_err_theta_rad");
+  S.est_vx = find("est_err_vx_mps"), S.nees = find("nees");
+  if (S.est_pos < 0 || S.est_theta < 0 || S.est_vx < 0 || S.nees < 0) S.est_pos = -1;
   if (S.t < 0 || S.ex < 0 || S.ey < 0 || S.eth < 0 || S.s1 < 0 || S.s2 < 0 || S.ds1 < 0 ||
       S.ds2 < 0 || S.w1 < 0 || S.w2 < 0 || std::find(S.errors, S.errors + 6, -1) != S.errors + 6)
     throw std::invalid_argument("metrics: the log lacks a column of the run's base set");
@@ -224,6 +231,13 @@ void MetricsAccumulator::append(std::span<const double> row) {
   if (t >= 0.0)
     for (std::size_t i = 0; i < S.peaks.size(); ++i)
       S.peak[i] = std::max(S.peak[i], std::abs(at(S.peaks[i].second)));
+  if (S.est_pos >= 0) {
+    S.est_pos_stats.add(at(S.est_pos), settled);
+    S.est_theta_stats.add(at(S.est_theta), settled);
+    S.est_vx_stats.add(at(S.est_vx), settled);
+    S.nees_sum += at(S.nees);
+    if (settled) S.nees_sum_settled += at(S.nees);
+  }
   S.prev.assign(row.begin(), row.end());
   S.t_last = t;
   ++S.n;
@@ -278,6 +292,22 @@ Metrics MetricsAccumulator::finish(const RunOutcome& run) {
   }
   for (std::size_t i = 0; i < S.peaks.size(); ++i)
     m.plant[std::string("peak_") + S.peaks[i].first] = S.peak[i];
+  if (S.est_pos >= 0) {
+    const ErrorStats p = S.est_pos_stats.result(), th = S.est_theta_stats.result(),
+                     vx = S.est_vx_stats.result();
+    m.estimation["rms_position_m"] = p.rms;
+    m.estimation["rms_position_settled_m"] = p.rms_settled;
+    m.estimation["rms_heading_rad"] = th.rms;
+    m.estimation["rms_heading_settled_rad"] = th.rms_settled;
+    m.estimation["rms_skid_mps"] = vx.rms;
+    m.estimation["rms_skid_settled_mps"] = vx.rms_settled;
+    m.estimation["peak_skid_err_mps"] = vx.max;
+    m.estimation["peak_skid_err_settled_mps"] = vx.max_settled;
+    m.estimation["nees_mean"] = S.nees_sum / static_cast<double>(S.n);
+    const std::size_t n_settled = S.est_pos_stats.n_settled;
+    if (n_settled) m.estimation["nees_mean_settled"] = S.nees_sum_settled / static_cast<double>(n_settled);
+    m.estimation["nees_dof"] = 5;
+  }
   return m;
 }
 
@@ -322,6 +352,7 @@ std::string metrics_json(const Metrics& m, const RunOutcome& run, const Scenario
   j["mu_req"] = m.mu_req;
   if (m.mu_phys) j["mu_phys"] = *m.mu_phys;
   for (const auto& [name, v] : m.plant) j["plant_metrics"][name] = v;
+  for (const auto& [name, v] : m.estimation) j["estimation"][name] = v;
   return j.dump(2) + "\n";
 }
 

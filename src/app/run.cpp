@@ -37,7 +37,8 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
     try {  // a model that cannot load or lacks a named element is bad input
       MujocoConfig mujoco = s.mujoco;  // traction on by default for the cascade tracker
       mujoco.traction = mujoco.traction.value_or(s.controller.type == "cascade");
-      return std::make_unique<MujocoPlant>(mujoco, s.robot, s.initial, s.controller.te);
+      return std::make_unique<MujocoPlant>(mujoco, s.robot, s.initial, s.controller.te,
+                                           s.sensors, s.estimator, s.nominal);
     } catch (const std::invalid_argument& e) {
       throw InputError(e.what());
     }
@@ -46,15 +47,19 @@ std::unique_ptr<Plant> make_plant(const Scenario& s) {
 }
 
 RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hooks) {
-  const std::unique_ptr<Controller> own = make_controller(scenario.controller, scenario.robot);
+  // The controller uses the robot as the user models it ([nominal]).
+  const std::unique_ptr<Controller> own =
+      make_controller(scenario.controller, nominal_robot(scenario.robot, scenario.nominal));
   return simulate(scenario, *own, sink, hooks);
 }
 
 RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
                     const RunHooks& hooks) {
   const double te = scenario.controller.te;
-  const ReferenceTrajectory reference(scenario.reference, scenario.robot,
-                                      scenario.simulation.duration, te);
+  // The reference uses the robot as the user models it ([nominal]).
+  const RobotParams believed = nominal_robot(scenario.robot, scenario.nominal);
+  const ReferenceTrajectory reference(scenario.reference, believed, scenario.simulation.duration,
+                                      te);
   std::unique_ptr<Plant> plant = make_plant(scenario);
   Controller* const controller = &law;
 

@@ -49,6 +49,12 @@ void Scenario::validate() const {
                                 std::to_string(simulation.step) +
                                 ", te = " + std::to_string(controller.te) + ")");
   if (simulation.plant == PlantKind::mujoco) mujoco.validate();
+  if (simulation.plant == PlantKind::paper && sensors.profile != SensorProfile::oracle)
+    throw std::invalid_argument(std::string("sensors.profile: \"") + profile_name(sensors.profile) +
+                                "\" needs the MuJoCo plant (the paper's plant has no sensors)");
+  sensors.validate();
+  estimator.validate(sensors);
+  nominal.validate();
   if (simulation.plant == PlantKind::mujoco && !divides(mujoco.timestep, controller.te))
     throw std::invalid_argument("mujoco.timestep: must divide controller.te (timestep = " +
                                 std::to_string(mujoco.timestep) +

@@ -348,6 +348,92 @@ const std::map<std::string, Setter>& key_table() {
     t["mujoco.traction.phi"] = num([](Scenario& s) -> double& { return s.mujoco.traction_gains.phi; });
     t["mujoco.traction.v_min"] = num([](Scenario& s) -> double& { return s.mujoco.traction_gains.v_min; });
     // end of [mujoco] keys
+    // [sensors]: sensors.profile is applied first (apply()); the other keys override it.
+    auto sensor = [](auto field) -> Setter {
+      return [field](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+        if (s.sensors.profile == SensorProfile::oracle)
+          throw KeyError{k, "the oracle profile has ideal sensors (set sensors.profile = \"lab\" or \"field\")"};
+        field(s.sensors, n, k);
+      };
+    };
+    auto sensor_num = [sensor](double SensorsConfig::*member) {
+      return sensor([member](SensorsConfig& c, const toml::node& n, const std::string& k) {
+        c.*member = number(n, k);
+      });
+    };
+    t["sensors.profile"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      s.sensors = sensor_profile(parsed(parse_sensor_profile, text(n, k), k));
+    };
+    t["sensors.encoder_cpr"] = sensor([](SensorsConfig& c, const toml::node& n, const std::string& k) {
+      c.encoder_cpr = whole(n, k);
+    });
+    for (const auto& [key, member] : std::initializer_list<std::pair<const char*, double SensorsConfig::*>>{
+             {"encoder_rate", &SensorsConfig::encoder_rate},   {"imu_rate", &SensorsConfig::imu_rate},
+             {"gyro_density", &SensorsConfig::gyro_density},   {"gyro_walk", &SensorsConfig::gyro_walk},
+             {"gyro_bias", &SensorsConfig::gyro_bias},         {"accel_density", &SensorsConfig::accel_density},
+             {"accel_walk", &SensorsConfig::accel_walk},       {"accel_bias", &SensorsConfig::accel_bias},
+             {"fix_rate", &SensorsConfig::fix_rate},           {"fix_noise", &SensorsConfig::fix_noise},
+             {"fix_latency", &SensorsConfig::fix_latency},     {"fix_heading_noise", &SensorsConfig::fix_heading_noise}})
+      t[std::string("sensors.") + key] = sensor_num(member);
+    t["sensors.fix_site"] = sensor([](SensorsConfig& c, const toml::node& n, const std::string& k) {
+      c.fix_site = text(n, k);
+    });
+    t["sensors.fix_heading"] = sensor([](SensorsConfig& c, const toml::node& n, const std::string& k) {
+      const auto* b = n.as_boolean();
+      if (!b) throw KeyError{k, "expected true or false"};
+      c.fix_heading = b->get();
+    });
+    t["sensors.seed"] = sensor([](SensorsConfig& c, const toml::node& n, const std::string& k) {
+      const auto* i = n.as_integer();
+      if (!i || i->get() < 0) throw KeyError{k, "expected a non-negative integer"};
+      c.seed = static_cast<std::uint64_t>(i->get());
+    });
+    // [[sensors.dropouts]]: {start, duration} [s].
+    t["sensors.dropouts"] = sensor([](SensorsConfig& c, const toml::node& n, const std::string& k) {
+      const auto* a = n.as_array();
+      if (!a) throw KeyError{k, "expected an array of tables ([[sensors.dropouts]])"};
+      c.dropouts.clear();
+      for (std::size_t i = 0; i < a->size(); ++i) {
+        const std::string key = k + "[" + std::to_string(i) + "]";
+        const auto* tbl = a->get(i)->as_table();
+        if (!tbl) throw KeyError{key, "expected a table {start, duration}"};
+        FixDropout d;
+        for (auto&& [f, v] : *tbl) {
+          const std::string sub = key + "." + std::string(f.str());
+          if (f == "start") d.start = number(v, sub);
+          else if (f == "duration") d.duration = number(v, sub);
+          else throw KeyError{sub, "unknown key (a dropout has start, duration)"};
+        }
+        c.dropouts.push_back(d);
+      }
+    });
+    // [estimator]
+    t["estimator.type"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      const std::string v = text(n, k);
+      if (v == "oracle") s.estimator.type = EstimatorType::oracle;
+      else if (v == "ekf") s.estimator.type = EstimatorType::ekf;
+      else throw KeyError{k, "expected \"oracle\" or \"ekf\", got \"" + v + "\""};
+    };
+    t["estimator.skid_model"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      const std::string v = text(n, k);
+      if (v == "skid") s.estimator.skid_model = SkidModel::skid;
+      else if (v == "random_walk") s.estimator.skid_model = SkidModel::random_walk;
+      else throw KeyError{k, "expected \"skid\" or \"random_walk\", got \"" + v + "\""};
+    };
+    t["estimator.vx_noise"] = num([](Scenario& s) -> double& { return s.estimator.vx_noise; });
+    t["estimator.vy_noise"] = num([](Scenario& s) -> double& { return s.estimator.vy_noise; });
+    t["estimator.pose_noise"] = num([](Scenario& s) -> double& { return s.estimator.pose_noise; });
+    t["estimator.encoder_slip"] = num([](Scenario& s) -> double& { return s.estimator.encoder_slip; });
+    t["estimator.gate"] = num([](Scenario& s) -> double& { return s.estimator.gate; });
+    t["estimator.init_position"] = num([](Scenario& s) -> double& { return s.estimator.init_position; });
+    t["estimator.init_theta"] = num([](Scenario& s) -> double& { return s.estimator.init_theta; });
+    t["estimator.init_velocity"] = num([](Scenario& s) -> double& { return s.estimator.init_velocity; });
+    // [nominal]: scale factors of the controller's and torque map's model
+    t["nominal.mass"] = num([](Scenario& s) -> double& { return s.nominal.mass; });
+    t["nominal.yaw_inertia"] = num([](Scenario& s) -> double& { return s.nominal.yaw_inertia; });
+    t["nominal.wheel_radius"] = num([](Scenario& s) -> double& { return s.nominal.wheel_radius; });
+    t["nominal.half_track"] = num([](Scenario& s) -> double& { return s.nominal.half_track; });
+    t["nominal.d"] = num([](Scenario& s) -> double& { return s.nominal.d; });
     return t;
   }();
   return table;
@@ -375,7 +461,12 @@ KeyError unknown(const std::string& key) {
 
 void apply(Scenario& s, const toml::table& tbl, const std::string& prefix, Context& c) {
   const auto& table = key_table();
+  const bool sensors = prefix == "sensors.";  // the profile first: the other keys override it
+  if (sensors)
+    if (const toml::node* profile = tbl.get("profile"))
+      table.at("sensors.profile")(s, *profile, c, "sensors.profile");
   for (auto&& [k, v] : tbl) {
+    if (sensors && k == "profile") continue;
     const std::string key = prefix + std::string(k.str());
     if (auto it = table.find(key); it != table.end()) {
       it->second(s, v, c, key);

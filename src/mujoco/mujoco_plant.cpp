@@ -1,5 +1,6 @@
 #include "skidpad/mujoco/mujoco_plant.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -30,25 +31,53 @@ double heading(const Eigen::Matrix3d& R_WB, double theta_near) {
 }  // namespace
 
 MujocoPlant::MujocoPlant(const MujocoConfig& config, const RobotParams& robot,
-                         const BodyState& initial, double te)
+                         const BodyState& initial, double te, const SensorsConfig& sensors,
+                         const EstimatorConfig& estimator, const NominalScale& nominal)
     : config_(config),
       l_(robot.l),
       file_(resolve_model_path(config.model).string()),
       m_(load_model(file_)),
       d_(make_data(m_.get())),
-      estimator_(start(robot, initial, te)) {}
+      estimator_(start(robot, initial, te, sensors, estimator, nominal)) {}
 
-Estimator MujocoPlant::start(const RobotParams& robot, const BodyState& initial, double te) {
+Estimator MujocoPlant::start(const RobotParams& robot, const BodyState& initial, double te,
+                             const SensorsConfig& sensors, const EstimatorConfig& estimator,
+                             const NominalScale& nominal) {
   config_.validate();
   robot.validate();
   const double q = te / config_.timestep;
   if (!(te > 0.0) || std::abs(q - std::round(q)) > 1e-9 * std::max(1.0, q))
     throw std::invalid_argument("mujoco.timestep: must divide controller.te (timestep = " +
                                 show(config_.timestep) + ", te = " + show(te) + ")");
+  sensors.validate();
+  estimator.validate(sensors);
+  nominal.validate();
   find_elements();
   configure(robot);
+  drive_ = nominal_drive(drive_, nominal);
   place(initial);
+  if (estimator.resolved(sensors) == EstimatorType::ekf)
+    start_ekf(robot, initial, sensors, estimator, nominal);
   return Estimator(config_.noise, l_, read_sensors(sensors_, d_.get()), initial);
+}
+
+void MujocoPlant::start_ekf(const RobotParams& robot, const BodyState& initial,
+                            const SensorsConfig& sensors, const EstimatorConfig& estimator,
+                            const NominalScale& nominal) {
+  suite_.emplace(m_.get(), file_, sensors);
+  suite_->start(d_.get());
+  const RobotParams believed = nominal_robot(robot, nominal);
+  EkfModel model;
+  model.d = believed.d, model.l = believed.l;
+  model.eps = believed.eps, model.m = believed.m, model.Gx = believed.Gx;
+  model.skid = estimator.skid_model;
+  // The fix site from the M the filter believes in, d ahead of N [m].
+  model.fix_arm = suite_->fix_arm(m_.get(), site_N_) - Eigen::Vector2d(0.0, believed.d);
+  const EncoderGeometry geometry{drive_.r, drive_.h, sensors.encoder_cpr};
+  ekf_.emplace(estimator, sensors, model, geometry, suite_->imu_period(), initial,
+               suite_->counts(), suite_->noise());
+  measured_ = ekf_->current();
+  measured_.a_y = initial.a_y, measured_.a_theta = initial.a_theta;
 }
 
 void MujocoPlant::find_elements() {
@@ -273,16 +302,13 @@ void MujocoPlant::apply_friction_map() {
   }
 }
 
-Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const SensorReading& reading,
-                                         double dt) {
-  const Eigen::Vector2d& omega = reading.omega;
+Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const DriveState& s,
+                                         const Eigen::Vector2d& omega, double dt) {
   if (command.level == CommandLevel::jerk) {
-    const BodyState b = body_state(reading, l_, estimator_.state().theta);
-    const DriveState s{b.v_x, b.v_y, b.v_theta};
     // a_c at the middle of the step: the torque realises the step's mean acceleration.
     const Eigen::Vector2d tau =
         wheel_torques(drive_, s, omega, a_c_ + 0.5 * dt * command.u);
-    const Eigen::Vector2d held = realisable(tau, reading, dt);
+    const Eigen::Vector2d held = realisable(tau, s, omega, dt);
     if (held == tau)
       a_c_ += dt * command.u;
     else
@@ -292,22 +318,20 @@ Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const SensorRea
   const Eigen::Vector2d error =
       rolling_wheel_speeds(drive_, {0.0, command.u.x(), command.u.y()}) - omega;  // [rad/s]
   const Eigen::Vector2d tau = config_.wheel_kp * error + config_.wheel_ki * pi_integral_;
-  const Eigen::Vector2d held = realisable(tau, reading, dt);
+  const Eigen::Vector2d held = realisable(tau, s, omega, dt);
   for (int side = 0; side < 2; ++side)  // integrate unless it would deepen the saturation
     if (held[side] == tau[side] || error[side] * tau[side] < 0.0)
       pi_integral_[side] += dt * error[side];
   return held;
 }
 
-Eigen::Vector2d MujocoPlant::realisable(const Eigen::Vector2d& tau, const SensorReading& reading,
-                                        double dt) {
+Eigen::Vector2d MujocoPlant::realisable(const Eigen::Vector2d& tau, const DriveState& s,
+                                        const Eigen::Vector2d& omega, double dt) {
   const double limit = config_.torque_limit;  // [N m]
   if (!slip_) return tau.cwiseMax(-limit).cwiseMin(limit);
   // Ground speed of each wheel centre along the heading, from the sensors (never the truth).
-  const BodyState b = body_state(reading, l_, estimator_.state().theta);
-  const DriveState s{b.v_x, b.v_y, b.v_theta};
   const Eigen::Vector2d v_g = drive_.r * rolling_wheel_speeds(drive_, s);  // [m/s]
-  const Eigen::Vector2d sigma = drive_.r * reading.omega - v_g;            // slip [m/s]
+  const Eigen::Vector2d sigma = drive_.r * omega - v_g;                    // slip [m/s]
   const Eigen::Vector2d held =
       slip_->limit(tau, sigma, v_g, dt).cwiseMax(-limit).cwiseMin(limit);
   slip_->record(held, sigma);
@@ -325,7 +349,15 @@ void MujocoPlant::advance(const Command& command, double duration) {
                                 " s is not a whole number of MuJoCo steps (" + show(dt) + " s)");
   Eigen::Vector3d force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (long long k = 0; k < n; ++k) {
-    const Eigen::Vector2d tau = torques_for(command, read_sensors(sensors_, d), dt);
+    Eigen::Vector2d tau;
+    if (ekf_) {  // the estimate now and the encoders' speeds
+      const BodyState b = ekf_->current();
+      tau = torques_for(command, {b.v_x, b.v_y, b.v_theta}, suite_->wheel_speeds(), dt);
+    } else {  // the oracle's ideal sensors
+      const SensorReading reading = read_sensors(sensors_, d);
+      const BodyState b = body_state(reading, l_, estimator_.state().theta);
+      tau = torques_for(command, {b.v_x, b.v_y, b.v_theta}, reading.omega, dt);
+    }
     for (int side = 0; side < 2; ++side) d->ctrl[actuator_[side]] = tau[side];
     mj_step2(m, d);
     add_contact_forces(force);
@@ -333,6 +365,7 @@ void MujocoPlant::advance(const Command& command, double duration) {
     d->time = static_cast<double>(steps_) * dt;
     apply_friction_map();
     mj_step1(m, d);
+    if (suite_) suite_->on_step(d, steps_, time(), *ekf_);
     if (observer_) observer_(m, d);
   }
   int bad = 0;
@@ -341,7 +374,10 @@ void MujocoPlant::advance(const Command& command, double duration) {
     throw PlantDiverged("mujoco: the simulation diverged (bad qpos, qvel or qacc) before t = " +
                              show(time()) + " s");
   for (int side = 0; side < 2; ++side) contact_force_[side] = force[side] / static_cast<double>(n);
-  estimator_.update(read_sensors(sensors_, d), duration);
+  if (ekf_)
+    measured_ = ekf_->sample(duration);
+  else
+    estimator_.update(read_sensors(sensors_, d), duration);
   theta_truth_ = truth().theta;
 }
 
@@ -399,7 +435,57 @@ std::vector<std::string> MujocoPlant::extra_columns() const {
       "tau_right_Nm",    "omega_left_radps",   "omega_right_radps",   "z_N_m",
       "tilt_rad"};
   for (int i = 0; i < m_->nq; ++i) c.push_back("qpos_" + std::to_string(i));
+  if (ekf_)
+    c.insert(c.end(),
+             {"est_x_m",          "est_y_m",           "est_theta_rad",      "est_vx_mps",
+              "est_vy_mps",       "est_vtheta_mps",    "est_ay_mps2",        "est_atheta_mps2",
+              "est_err_pos_m",    "est_err_x_m",       "est_err_y_m",        "est_err_theta_rad",
+              "est_err_vx_mps",   "est_err_vy_mps",    "est_err_vtheta_mps", "sd_x_m",
+              "sd_y_m",           "sd_theta_rad",      "sd_vx_mps",          "sd_vy_mps",
+              "gyro_bias_radps",  "est_gyro_bias_radps", "accel_bias_mps2",  "est_accel_bias_mps2",
+              "nees",             "fixes_fused",       "fixes_gated",        "encoders_gated"});
   return c;
+}
+
+void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>& out) const {
+  const EkfState& x = ekf_->x();
+  const EkfCov& P = ekf_->P();
+  const BodyState& e = measured_;
+  Eigen::Matrix<double, 5, 1> err;
+  err << e.p_WM.x() - truth.p_WM.x(), e.p_WM.y() - truth.p_WM.y(),
+      wrap_angle(e.theta - truth.theta), e.v_x - truth.v_x, e.v_y - truth.v_y;
+  const Eigen::Matrix<double, 5, 5> P5 = P.topLeftCorner<5, 5>();
+  const double nees = err.dot(P5.ldlt().solve(err));
+  const FusionCounters& n = ekf_->counters();
+  const double values[] = {e.p_WM.x(),
+                           e.p_WM.y(),
+                           e.theta,
+                           e.v_x,
+                           e.v_y,
+                           e.v_theta,
+                           e.a_y,
+                           e.a_theta,
+                           err.head<2>().norm(),
+                           err[0],
+                           err[1],
+                           err[2],
+                           err[3],
+                           err[4],
+                           e.v_theta - truth.v_theta,
+                           std::sqrt(P(0, 0)),
+                           std::sqrt(P(1, 1)),
+                           std::sqrt(P(2, 2)),
+                           std::sqrt(P(3, 3)),
+                           std::sqrt(P(4, 4)),
+                           suite_->gyro_bias(),
+                           x[5],
+                           suite_->accel_bias(),
+                           x[6],
+                           nees,
+                           static_cast<double>(n.fixes_fused),
+                           static_cast<double>(n.fixes_gated),
+                           static_cast<double>(n.encoders_gated)};
+  out.insert(out.end(), std::begin(values), std::end(values));
 }
 
 void MujocoPlant::extra_values(std::vector<double>& out) const {
@@ -443,6 +529,7 @@ void MujocoPlant::extra_values(std::vector<double>& out) const {
                            std::acos(std::clamp(R_WB(2, 2), -1.0, 1.0))};
   out.insert(out.end(), std::begin(values), std::end(values));
   out.insert(out.end(), d->qpos, d->qpos + m->nq);
+  if (ekf_) estimation_values(b, out);
 }
 
 }  // namespace skidpad

@@ -40,6 +40,11 @@ struct Metrics {
   // torque_hf_power_settled_N2m2, the same over the samples after settling; energy_J, the
   // integral of |tau omega| over both wheels; peak slip, ...
   std::map<std::string, double> plant;
+  // With an estimator that logs est_err_* (the EKF): RMS position (of M) and heading
+  // estimation errors, RMS and peak skid (v_x) estimation errors, the mean NEES of
+  // (x, y, theta, v_x, v_y) and its degrees of freedom; each over the run and after settling
+  // (name suffix _settled). Empty otherwise.
+  std::map<std::string, double> estimation;
 };
 
 // Cut-off of the high-frequency power of w~ and of the torques [Hz].

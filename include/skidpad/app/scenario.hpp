@@ -6,9 +6,12 @@
 #include <string>
 
 #include "skidpad/control/controller_config.hpp"
+#include "skidpad/control/nominal_model.hpp"
 #include "skidpad/core/body_state.hpp"
 #include "skidpad/core/reference.hpp"
 #include "skidpad/core/robot.hpp"
+#include "skidpad/estimation/estimator_config.hpp"
+#include "skidpad/estimation/sensors_config.hpp"
 #include "skidpad/mujoco/mujoco_config.hpp"
 #include "skidpad/render/render_config.hpp"
 
@@ -38,6 +41,9 @@ struct Scenario {
   MetricsConfig metrics;
   MujocoConfig mujoco;
   RenderConfig render;        // used by --render and render-frames
+  SensorsConfig sensors;      // what the MuJoCo robot measures
+  EstimatorConfig estimator;  // what turns it into the controller's state
+  NominalScale nominal;       // the controller's and torque map's model of the robot
 
   // Throws std::invalid_argument("section.key: problem") for the first bad value.
   void validate() const;

@@ -21,11 +21,14 @@
 #include <vector>
 
 #include "skidpad/control/slip_control.hpp"
+#include "skidpad/control/nominal_model.hpp"
 #include "skidpad/control/wheel_torques.hpp"
 #include "skidpad/core/robot.hpp"
+#include "skidpad/estimation/ekf_estimator.hpp"
 #include "skidpad/mujoco/estimator.hpp"
 #include "skidpad/mujoco/model_io.hpp"
 #include "skidpad/mujoco/mujoco_config.hpp"
+#include "skidpad/mujoco/sensor_suite.hpp"
 #include "skidpad/plant/plant.hpp"
 
 namespace skidpad {
@@ -37,11 +40,14 @@ class MujocoPlant final : public Plant {
   // rolling at v_y, v_theta. te: controller period [s], a multiple of config.timestep.
   // Throws std::invalid_argument("<section>.<key>: ...") for bad configuration, a model
   // that cannot load or lacks a named element, or a geometry that disagrees with `robot`.
+  // sensors, estimator: what the controller and the torque map see (the oracle profile and
+  // estimator by default: today's ideal sensors); nominal: the torque map's model error.
   MujocoPlant(const MujocoConfig& config, const RobotParams& robot, const BodyState& initial,
-              double te);
+              double te, const SensorsConfig& sensors = {}, const EstimatorConfig& estimator = {},
+              const NominalScale& nominal = {});
 
   double time() const override { return static_cast<double>(steps_) * m_->opt.timestep; }
-  BodyState measure() const override { return estimator_.state(); }
+  BodyState measure() const override { return ekf_ ? measured_ : estimator_.state(); }
   // From qpos, qvel; a_y, a_theta from qacc of the last physics step.
   BodyState truth() const override;
   // Throws std::runtime_error if MuJoCo reports a bad qpos, qvel or qacc (divergence).
@@ -54,6 +60,10 @@ class MujocoPlant final : public Plant {
   // normal contact force, each averaged over the sample period) beside mu_* (the friction
   // map there); fn_*_N (mean normal force); tau_*_Nm; omega_*_radps; z_N_m (height of N);
   // tilt_rad (chassis z axis from vertical); qpos_0 .. qpos_<nq-1> for re-rendering.
+  // With the EKF also est_* (the estimate the controller saw), est_err_* (estimate minus
+  // truth), sd_* (its one-sigma), the true and estimated IMU biases, nees (normalised
+  // estimation error squared of (x, y, theta, v_x, v_y), 5 degrees of freedom) and the
+  // counts of fused and gated fixes and gated encoder readings.
   std::vector<std::string> extra_columns() const override;
   void extra_values(std::vector<double>& out) const override;
 
@@ -74,14 +84,22 @@ class MujocoPlant final : public Plant {
  private:
   // Called once from the constructor's initialiser list, before the estimator exists:
   // finds the elements, configures the model, places the robot; returns the estimator.
-  Estimator start(const RobotParams& robot, const BodyState& initial, double te);
+  Estimator start(const RobotParams& robot, const BodyState& initial, double te,
+                  const SensorsConfig& sensors, const EstimatorConfig& estimator,
+                  const NominalScale& nominal);
+  void start_ekf(const RobotParams& robot, const BodyState& initial, const SensorsConfig& sensors,
+                 const EstimatorConfig& estimator, const NominalScale& nominal);
+  void estimation_values(const BodyState& truth, std::vector<double>& out) const;
   void find_elements();
   void configure(const RobotParams& robot);
   void place(const BodyState& initial);
   void apply_friction_map();
-  Eigen::Vector2d torques_for(const Command& command, const SensorReading& reading, double dt);
+  // The torque map (1 kHz) on measured signals: velocities s and wheel speeds omega [rad/s].
+  Eigen::Vector2d torques_for(const Command& command, const DriveState& s,
+                              const Eigen::Vector2d& omega, double dt);
   // tau through the slip controller (when on) and the torque limit [N m].
-  Eigen::Vector2d realisable(const Eigen::Vector2d& tau, const SensorReading& reading, double dt);
+  Eigen::Vector2d realisable(const Eigen::Vector2d& tau, const DriveState& s,
+                             const Eigen::Vector2d& omega, double dt);
   // Adds each wheel's contact force (world frame [N]) of the last mj_step2 to sum[side].
   void add_contact_forces(Eigen::Vector3d (&sum)[2]) const;
   Eigen::Vector3d wheel_centre(int side) const;  // world [m], side 0 left, 1 right
@@ -108,7 +126,11 @@ class MujocoPlant final : public Plant {
   int bad_state_warnings_ = 0;
   double theta_truth_ = 0.0;  // last true heading, to unwrap the next [rad]
   std::optional<SlipController> slip_;  // [mujoco.traction], when on
-  Estimator estimator_;
+  // With the EKF (set up by start(), so declared before estimator_): the real sensors.
+  std::optional<SensorSuite> suite_;
+  std::optional<EkfEstimator> ekf_;
+  BodyState measured_;                   // the EKF's last sample
+  Estimator estimator_;                 // the oracle estimator
   std::function<void(const mjModel*, const mjData*)> observer_;
 };
 

@@ -1,0 +1,61 @@
+#pragma once
+// Fusion of late measurements: the EKF keeps a short history of its steps (inputs,
+// measurements, posteriors); a position fix sampled at an earlier step is applied to that
+// step's posterior and the steps since are re-propagated with their own inputs and encoder
+// measurements. The result equals processing the fix at its sampling time.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "skidpad/estimation/planar_ekf.hpp"
+
+namespace skidpad {
+
+struct EncoderMeasurement {
+  Eigen::Vector2d z = Eigen::Vector2d::Zero();  // (v_y [m/s], omega [rad/s])
+  Eigen::Matrix2d R = Eigen::Matrix2d::Identity();
+};
+
+struct FixMeasurement {
+  long long tick = 0;                           // the filter step it was sampled at
+  Eigen::Vector2d p = Eigen::Vector2d::Zero();  // fix site, world [m]
+  double sigma = 0.01;                          // per axis [m]
+  double heading = 0.0;                         // [rad], when heading_sigma > 0
+  double heading_sigma = 0.0;                   // 0: no heading
+};
+
+enum class FixOutcome { fused, gated, too_old };
+
+class DelayedFusion {
+ public:
+  // `capacity`: how many past steps are kept (a fix older than that is dropped as too_old).
+  DelayedFusion(const PlanarEkf& ekf, std::size_t capacity);
+
+  // One filter step (tick = previous tick + 1): predict over dt with u, then the encoders if
+  // any. Returns whether the encoder measurement was accepted (true when none).
+  bool step(const ImuInput& u, double dt, const std::optional<EncoderMeasurement>& enc);
+  // A fix sampled at fix.tick <= tick(); re-propagates the steps after it.
+  FixOutcome fuse(const FixMeasurement& fix);
+
+  long long tick() const { return tick_; }
+  const PlanarEkf& ekf() const { return ekf_; }
+
+ private:
+  struct Step {
+    long long tick = 0;
+    ImuInput u;
+    double dt = 0.0;
+    std::optional<EncoderMeasurement> enc;
+    EkfState x;  // posterior after this step
+    EkfCov P;
+  };
+  Step& at(long long tick) { return history_[static_cast<std::size_t>(tick) % history_.size()]; }
+
+  PlanarEkf ekf_;
+  std::vector<Step> history_;  // ring buffer indexed by tick
+  long long tick_ = 0;
+  long long oldest_ = 0;       // oldest tick still in the history
+};
+
+}  // namespace skidpad

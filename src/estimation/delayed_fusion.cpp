@@ -1,0 +1,44 @@
+#include "skidpad/estimation/delayed_fusion.hpp"
+
+#include <algorithm>
+
+namespace skidpad {
+
+DelayedFusion::DelayedFusion(const PlanarEkf& ekf, std::size_t capacity)
+    : ekf_(ekf), history_(std::max<std::size_t>(capacity, 1)) {
+  Step& s = at(0);
+  s.tick = 0, s.x = ekf_.x(), s.P = ekf_.P();
+}
+
+bool DelayedFusion::step(const ImuInput& u, double dt,
+                         const std::optional<EncoderMeasurement>& enc) {
+  ekf_.predict(u, dt);
+  const bool accepted = !enc || ekf_.update_encoders(enc->z, enc->R, u);
+  ++tick_;
+  oldest_ = std::max<long long>(oldest_, tick_ - static_cast<long long>(history_.size()) + 1);
+  Step& s = at(tick_);
+  s.tick = tick_, s.u = u, s.dt = dt, s.enc = enc, s.x = ekf_.x(), s.P = ekf_.P();
+  return accepted;
+}
+
+FixOutcome DelayedFusion::fuse(const FixMeasurement& fix) {
+  if (fix.tick < oldest_ || fix.tick > tick_) return FixOutcome::too_old;
+  const Step& base = at(fix.tick);
+  const EkfState x_now = ekf_.x();
+  const EkfCov P_now = ekf_.P();
+  ekf_.set(base.x, base.P);
+  if (!ekf_.update_fix(fix.p, fix.sigma, fix.heading, fix.heading_sigma)) {
+    ekf_.set(x_now, P_now);
+    return FixOutcome::gated;
+  }
+  at(fix.tick).x = ekf_.x(), at(fix.tick).P = ekf_.P();
+  for (long long k = fix.tick + 1; k <= tick_; ++k) {
+    Step& s = at(k);
+    ekf_.predict(s.u, s.dt);
+    if (s.enc) ekf_.update_encoders(s.enc->z, s.enc->R, s.u);
+    s.x = ekf_.x(), s.P = ekf_.P();
+  }
+  return FixOutcome::fused;
+}
+
+}  // namespace skidpad

@@ -1,0 +1,37 @@
+#include "skidpad/estimation/estimator_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace skidpad {
+
+EstimatorType EstimatorConfig::resolved(const SensorsConfig& sensors) const {
+  if (type) return *type;
+  return sensors.profile == SensorProfile::oracle ? EstimatorType::oracle : EstimatorType::ekf;
+}
+
+void EstimatorConfig::validate(const SensorsConfig& sensors) const {
+  auto fail = [](const char* key, const char* problem, double value) {
+    std::ostringstream msg;
+    msg << "estimator." << key << ": " << problem << " (" << value << ")";
+    throw std::invalid_argument(msg.str());
+  };
+  const EstimatorType t = resolved(sensors);
+  if (t == EstimatorType::oracle && sensors.profile != SensorProfile::oracle)
+    throw std::invalid_argument(std::string("estimator.type: \"oracle\" reads ideal sensors; "
+                                            "sensors.profile is \"") +
+                                profile_name(sensors.profile) + "\" (use \"ekf\")");
+  if (t == EstimatorType::ekf && sensors.profile == SensorProfile::oracle)
+    throw std::invalid_argument(
+        "estimator.type: \"ekf\" needs real sensors; set sensors.profile = \"lab\" or \"field\"");
+  const std::pair<const char*, double> positive[] = {
+      {"vx_noise", vx_noise},         {"vy_noise", vy_noise},       {"pose_noise", pose_noise},
+      {"encoder_slip", encoder_slip}, {"init_position", init_position},
+      {"init_theta", init_theta},     {"init_velocity", init_velocity}};
+  for (const auto& [key, v] : positive)
+    if (!std::isfinite(v) || v <= 0.0) fail(key, "must be finite and > 0", v);
+  if (!(gate > 0.0 && gate < 1.0)) fail("gate", "must be in (0, 1)", gate);
+}
+
+}  // namespace skidpad

@@ -1,0 +1,77 @@
+// Late fixes: fusing a fix k steps after it was sampled, by re-propagation from the stored
+// history, gives the same estimate as fusing it at its sampling time.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "skidpad/estimation/delayed_fusion.hpp"
+
+namespace skidpad {
+namespace {
+
+PlanarEkf filter() {
+  EkfModel m;
+  m.fix_arm = {0.0, -0.2};
+  EkfState x0 = EkfState::Zero();
+  x0[4] = 1.0;
+  return PlanarEkf(m, EkfProcessNoise{}, 0.9999, x0, EkfCov::Identity() * 1e-3);
+}
+
+struct Inputs {
+  std::vector<ImuInput> u;
+  std::vector<EncoderMeasurement> enc;
+};
+
+Inputs inputs(int n) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Inputs in;
+  for (int k = 0; k < n; ++k) {
+    in.u.push_back({0.3 + 0.01 * g(rng), 0.1 * g(rng)});
+    EncoderMeasurement e;
+    e.z = {1.0 + 0.01 * g(rng), 0.3 + 0.01 * g(rng)};
+    e.R = Eigen::Matrix2d::Identity() * 1e-4;
+    in.enc.push_back(e);
+  }
+  return in;
+}
+
+TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
+  const int n = 40, sampled = 20, delay = 8;
+  const Inputs in = inputs(n);
+  FixMeasurement fix;
+  fix.tick = sampled;
+  fix.p = {-0.1, 2.2};
+  fix.sigma = 0.02;
+  DelayedFusion on_time(filter(), 16), late(filter(), 16);
+  for (int k = 0; k < n; ++k) {
+    on_time.step(in.u[k], 5e-3, in.enc[k]);
+    late.step(in.u[k], 5e-3, in.enc[k]);
+    if (on_time.tick() == sampled) EXPECT_EQ(on_time.fuse(fix), FixOutcome::fused);
+    if (late.tick() == sampled + delay) EXPECT_EQ(late.fuse(fix), FixOutcome::fused);
+  }
+  EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
+  EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);
+  // And it changed the estimate against a filter without the fix.
+  DelayedFusion none(filter(), 16);
+  for (int k = 0; k < n; ++k) none.step(in.u[k], 5e-3, in.enc[k]);
+  EXPECT_GT((none.ekf().x() - late.ekf().x()).norm(), 1e-3);
+}
+
+TEST(DelayedFusion, TooOldAndGatedFixesLeaveTheEstimate) {
+  const Inputs in = inputs(30);
+  DelayedFusion f(filter(), 8);
+  for (int k = 0; k < 30; ++k) f.step(in.u[k], 5e-3, in.enc[k]);
+  const EkfState x = f.ekf().x();
+  FixMeasurement old;
+  old.tick = 30 - 8;  // the history holds ticks 23 .. 30
+  EXPECT_EQ(f.fuse(old), FixOutcome::too_old);
+  FixMeasurement outlier;
+  outlier.tick = 28;
+  outlier.p = {100.0, 100.0};
+  EXPECT_EQ(f.fuse(outlier), FixOutcome::gated);
+  EXPECT_EQ(f.ekf().x(), x);
+}
+
+}  // namespace
+}  // namespace skidpad

@@ -1,0 +1,166 @@
+// Issue 10's goals: the EKF on the MuJoCo robot with the lab and field sensors. Each test
+// prints what it measured; the bounds are the issue's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "skidpad/app/metrics.hpp"
+#include "skidpad/app/run.hpp"
+#include "skidpad/app/scenario_io.hpp"
+#include "skidpad/estimation/chi_square.hpp"
+
+namespace skidpad {
+namespace {
+
+Scenario scenario(const char* name, std::vector<std::string> sets) {
+  return load_scenario(std::string(SKIDPAD_SOURCE_DIR) + "/scenarios/" + name + ".toml", sets);
+}
+
+struct Outcome {
+  RunResult run;
+  Metrics m;
+};
+
+Outcome run(const Scenario& s) {
+  Outcome o{simulate(s), {}};
+  EXPECT_EQ(o.run.status, RunStatus::ok) << o.run.failure;
+  o.m = compute_metrics(o.run, s.metrics, s.controller.te);
+  return o;
+}
+
+// The paper circle on MuJoCo at mu 0.8 (30 s, settled after 20 s).
+std::vector<std::string> paper_circle(std::vector<std::string> more) {
+  std::vector<std::string> sets = {"simulation.plant=\"mujoco\"", "mujoco.mu=0.8",
+                                   "simulation.duration=30", "metrics.settle_time=20"};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return sets;
+}
+
+// A column's value at the first sample at or after t.
+double at(const RunLog& log, const char* column, double t) {
+  const std::vector<double> ts = log.column("t_s"), x = log.column(column);
+  for (std::size_t k = 0; k < ts.size(); ++k)
+    if (ts[k] >= t - 1e-9) return x[k];
+  return x.back();
+}
+
+// Consistency: the run's mean NEES of (x, y, theta, v_x, v_y) lies in the two-sided 95%
+// interval of chi-square with 5 degrees of freedom, on the paper circle and the tight circle.
+TEST(EkfOnMujoco, NeesWithinTheChiSquareBand) {
+  const double lo = chi_square_quantile(0.025, 5), hi = chi_square_quantile(0.975, 5);
+  const Outcome paper = run(scenario("paper-circle", paper_circle({"sensors.profile=\"field\""})));
+  const Outcome tight = run(scenario("tight-circle", {"sensors.profile=\"field\""}));
+  for (const auto& [name, o] : {std::pair{"paper circle", &paper}, std::pair{"tight circle", &tight}}) {
+    const double nees = o->m.estimation.at("nees_mean");
+    std::printf("%s, field: mean NEES %.3g (band [%.3g, %.3g]), RMS position error %.3g m, "
+                "heading %.3g rad, skid %.3g m/s\n",
+                name, nees, lo, hi, o->m.estimation.at("rms_position_m"),
+                o->m.estimation.at("rms_heading_rad"), o->m.estimation.at("rms_skid_mps"));
+    EXPECT_GT(nees, lo) << name;
+    EXPECT_LT(nees, hi) << name;
+  }
+}
+
+// Tracking with real sensors: the paper circle at mu 0.8, truth RMS after settling, against
+// the oracle's.
+TEST(EkfOnMujoco, FieldAndLabTrackThePaperCircle) {
+  const Outcome oracle = run(scenario("paper-circle", paper_circle({})));
+  const Outcome field = run(scenario("paper-circle", paper_circle({"sensors.profile=\"field\""})));
+  const Outcome lab = run(scenario("paper-circle", paper_circle({"sensors.profile=\"lab\""})));
+  const double o = oracle.m.position.rms_settled, f = field.m.position.rms_settled,
+               l = lab.m.position.rms_settled;
+  std::printf("paper circle, mu 0.8, RMS after 20 s: oracle %.3g m, field %.3g m (%.0fx), "
+              "lab %.3g m (%.1fx)\n", o, f, f / o, l, l / o);
+  EXPECT_LE(f, 0.015);
+  EXPECT_LE(l, 0.002);
+}
+
+// Dead reckoning (no fixes) on the tight circle drifts more near its mu* (0.325 for twisting,
+// README) than at mu 0.8, because the skid the filter must integrate is larger and less
+// like (6) there.
+TEST(EkfOnMujoco, DeadReckoningDriftsMoreNearMuStar) {
+  auto drift = [](const char* mu) {
+    const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", "sensors.fix_rate=0",
+                                                    std::string("mujoco.mu=") + mu}));
+    return at(o.run.log, "est_err_pos_m", 20.0);
+  };
+  const double high = drift("0.8"), low = drift("0.36");
+  std::printf("tight circle, field, no fixes: drift after 20 s at mu 0.8 %.3g m, at mu 0.36 %.3g m\n",
+              high, low);
+  EXPECT_GT(low, 2.0 * high);
+}
+
+// Fixes lost for 3 s on the tight circle at mu 0.8: the path is kept (truth error <= 5 cm)
+// and, once fixes are back, the estimation error returns within 3 sigma.
+TEST(EkfOnMujoco, DropoutKeepsThePathAndRecovers) {
+  const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"",
+                                                  "sensors.dropouts=[{start=8.0,duration=3.0}]"}));
+  const RunLog& log = o.run.log;
+  const std::vector<double> t = log.column("t_s"), ex = log.column("est_err_x_m"),
+                            ey = log.column("est_err_y_m"), sx = log.column("sd_x_m"),
+                            sy = log.column("sd_y_m"), pos = log.column("x_err_m"),
+                            pos_y = log.column("y_err_m");
+  double worst_path = 0.0, worst_in_dropout = 0.0, worst_sigma_after = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] >= 8.0) worst_path = std::max(worst_path, std::hypot(pos[k], pos_y[k]));
+    if (t[k] >= 8.0 && t[k] < 11.0) worst_in_dropout = std::max(worst_in_dropout, std::hypot(ex[k], ey[k]));
+    if (t[k] >= 12.0)
+      worst_sigma_after = std::max({worst_sigma_after, std::abs(ex[k]) / sx[k], std::abs(ey[k]) / sy[k]});
+  }
+  std::printf("tight circle, field, fixes lost 8-11 s: max truth error %.3g m, max estimation "
+              "error in the dropout %.3g m, worst |error| / sigma from 12 s %.2f\n",
+              worst_path, worst_in_dropout, worst_sigma_after);
+  EXPECT_LE(worst_path, 0.05);
+  EXPECT_LE(worst_sigma_after, 3.0);
+}
+
+// The skid estimate on the tight circle at 1.1 mu* (mu* 0.325 for twisting): RMS error after
+// settling <= 20% of the peak skid.
+TEST(EkfOnMujoco, SkidEstimateNearTheLimit) {
+  const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", "mujoco.mu=0.36"}));
+  const double rms = o.m.estimation.at("rms_skid_settled_mps");
+  const double peak = o.m.plant.at("peak_slip_lat_mps");
+  std::printf("tight circle at mu 0.36, field: skid RMS error after 8 s %.3g m/s, peak skid "
+              "%.3g m/s (%.0f%%)\n", rms, peak, 100.0 * rms / peak);
+  EXPECT_LE(rms, 0.2 * peak);
+}
+
+// The same seed gives the same log; another seed another.
+TEST(EkfOnMujoco, SeededAndDeterministic) {
+  auto log = [](const char* seed) {
+    return simulate(scenario("paper-circle", paper_circle({"sensors.profile=\"field\"",
+                                                           "simulation.duration=3",
+                                                           std::string("sensors.seed=") + seed})))
+        .log;
+  };
+  const RunLog a = log("5"), b = log("5"), c = log("6");
+  ASSERT_EQ(a.rows(), b.rows());
+  const int col = a.index("est_x_m");
+  bool same = true, differs = false;
+  for (std::size_t r = 0; r < a.rows(); ++r)
+    for (std::size_t k = 0; k < a.columns().size(); ++k) {
+      same = same && a.at(r, k) == b.at(r, k);
+      differs = differs || a.at(r, static_cast<std::size_t>(col)) != c.at(r, static_cast<std::size_t>(col));
+    }
+  EXPECT_TRUE(same);
+  EXPECT_TRUE(differs);
+}
+
+// Model error: with the controller's and torque map's mass +20% and wheel radius -2%, the
+// sliding-mode laws keep the paper circle within 2x their nominal error (Kanayama printed).
+TEST(EkfOnMujoco, NominalMismatchKeepsTheSlidingModeLawsWithinTwiceTheirError) {
+  for (const char* law : {"twisting", "qc3", "kanayama"}) {
+    const std::string type = std::string("controller.type=\"") + law + "\"";
+    const double nominal = run(scenario("paper-circle", paper_circle({type}))).m.position.rms_settled;
+    const double wrong = run(scenario("paper-circle", paper_circle({type, "nominal.mass=1.2",
+                                                                     "nominal.wheel_radius=0.98"})))
+                             .m.position.rms_settled;
+    std::printf("%s, paper circle on MuJoCo: RMS after 20 s nominal %.3g m, mass +20%% and wheel "
+                "radius -2%% %.3g m (%.2fx)\n", law, nominal, wrong, wrong / nominal);
+    if (std::string(law) != "kanayama") EXPECT_LE(wrong, 2.0 * nominal) << law;
+  }
+}
+
+}  // namespace
+}  // namespace skidpad

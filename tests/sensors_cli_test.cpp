@@ -1,0 +1,48 @@
+// [sensors], [estimator], [nominal] through the real binary: bad input is one line naming
+// the key, exit 2, nothing written; an EKF run logs its estimate and metrics.
+#include "cli_support.hpp"
+
+namespace skidpad::test {
+namespace {
+
+class SensorsCli : public CliTest {};
+
+TEST_F(SensorsCli, BadSensorAndEstimatorKeys) {
+  const std::string circle = scenario_path("paper-circle") + " --plant mujoco";
+  expect_bad_input(circle + " --set sensors.profile=perfect", {"--set", "sensors.profile", "perfect"});
+  expect_bad_input(circle + " --set sensors.fix_noise=0.01", {"sensors.fix_noise", "oracle profile"});
+  expect_bad_input(circle + " --set sensors.profile=field --set sensors.fix_nois=0.01",
+                   {"sensors.fix_nois", "did you mean 'sensors.fix_noise'"});
+  expect_bad_input(circle + " --set sensors.profile=field --set sensors.imu_rate=-5",
+                   {"sensors.imu_rate", "> 0"});
+  expect_bad_input(circle + " --set sensors.profile=field --set sensors.imu_rate=5000",
+                   {"sensors.imu_rate", "physics rate"});
+  expect_bad_input(circle + " --set sensors.profile=field --set sensors.fix_site=\"nowhere\"",
+                   {"sensors.fix_site", "nowhere"});
+  expect_bad_input(circle + " --set sensors.profile=field --set estimator.type=oracle",
+                   {"estimator.type", "ekf"});
+  expect_bad_input(circle + " --set estimator.type=ekf", {"estimator.type", "lab"});
+  expect_bad_input(circle + " --set sensors.profile=lab --set estimator.skid_model=magic",
+                   {"estimator.skid_model", "random_walk"});
+  expect_bad_input(circle + " --set nominal.mass=-1", {"nominal.mass", "> 0"});
+  expect_bad_input(scenario_path("paper-circle") + " --set sensors.profile=field",
+                   {"sensors.profile", "MuJoCo plant"});
+  expect_bad_input(circle + " --set sensors.profile=field --set sensors.dropouts=[{start=1,duration=0}]",
+                   {"sensors.dropouts[0].duration", "> 0"});
+}
+
+TEST_F(SensorsCli, EkfRunLogsEstimateAndMetrics) {
+  const Outcome o = run(scenario_path("paper-circle") +
+                        " --plant mujoco --set simulation.duration=3 --set sensors.profile=field"
+                        " --set sensors.dropouts=[{start=1,duration=0.5}] --out r");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const std::string header = slurp(dir_ / "r" / "log.csv").substr(0, 4000);
+  for (const char* c : {"est_x_m", "est_err_vx_mps", "sd_theta_rad", "nees", "fixes_fused"})
+    EXPECT_NE(header.find(c), std::string::npos) << c;
+  const std::string metrics = slurp(dir_ / "r" / "metrics.json");
+  for (const char* k : {"\"estimation\"", "rms_position_m", "rms_skid_mps", "nees_mean"})
+    EXPECT_NE(metrics.find(k), std::string::npos) << k;
+}
+
+}  // namespace
+}  // namespace skidpad::test
