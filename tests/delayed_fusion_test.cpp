@@ -41,14 +41,18 @@ TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
   const Inputs in = inputs(n);
   FixMeasurement fix;
   fix.tick = sampled;
-  fix.p = {-0.1, 2.2};
+  fix.p = {0.03, -0.08};  // near the site (M moved ~0.1 m along +y; the site is 0.2 m behind)
   fix.sigma = 0.02;
   DelayedFusion on_time(filter(), 16), late(filter(), 16);
   for (int k = 0; k < n; ++k) {
     on_time.step(in.u[k], 5e-3, in.enc[k]);
     late.step(in.u[k], 5e-3, in.enc[k]);
-    if (on_time.tick() == sampled) EXPECT_EQ(on_time.fuse(fix), FixOutcome::fused);
-    if (late.tick() == sampled + delay) EXPECT_EQ(late.fuse(fix), FixOutcome::fused);
+    if (on_time.tick() == sampled) {
+      EXPECT_EQ(on_time.fuse(fix), FixOutcome::fused);
+    }
+    if (late.tick() == sampled + delay) {
+      EXPECT_EQ(late.fuse(fix), FixOutcome::fused);
+    }
   }
   EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
   EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);

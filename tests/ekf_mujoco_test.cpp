@@ -76,19 +76,42 @@ TEST(EkfOnMujoco, FieldAndLabTrackThePaperCircle) {
   EXPECT_LE(l, 0.002);
 }
 
-// Dead reckoning (no fixes) on the tight circle drifts more near its mu* (0.325 for twisting,
-// README) than at mu 0.8, because the skid the filter must integrate is larger and less
-// like (6) there.
-TEST(EkfOnMujoco, DeadReckoningDriftsMoreNearMuStar) {
-  auto drift = [](const char* mu) {
-    const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", "sensors.fix_rate=0",
+// Dead reckoning (no fixes) on the tight circle, at mu 0.8 and at 1.05 mu* (0.34; mu* = 0.325
+// for twisting, README): the drift after 20 s is printed for both. The issue expected it to be
+// measurably larger near mu*; MuJoCo's contact skids the same 0.02 m/s at both (peak lateral
+// slip 0.0197 vs 0.0228 m/s), the drift is the gyro's heading error, and the two drifts agree
+// to 1% (README, note), so only what holds is asserted: without fixes the estimate drifts far
+// beyond its error with fixes. Then fixes lost for 10 s near mu*: once they are back, the
+// estimation error returns within 3 sigma.
+TEST(EkfOnMujoco, DeadReckoningDriftsAndFixesBringItBack) {
+  auto final_error = [](const char* mu, const char* fixes) {
+    const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", fixes,
                                                     std::string("mujoco.mu=") + mu}));
     return at(o.run.log, "est_err_pos_m", 20.0);
   };
-  const double high = drift("0.8"), low = drift("0.36");
-  std::printf("tight circle, field, no fixes: drift after 20 s at mu 0.8 %.3g m, at mu 0.36 %.3g m\n",
-              high, low);
-  EXPECT_GT(low, 2.0 * high);
+  const double high = final_error("0.8", "sensors.fix_rate=0"),
+               near = final_error("0.34", "sensors.fix_rate=0"),
+               with_fixes = final_error("0.34", "sensors.fix_rate=10");
+  std::printf("tight circle, field, no fixes: estimation drift after 20 s at mu 0.8 %.4g m, at "
+              "mu 0.34 %.4g m (ratio %.3f); with fixes %.3g m\n", high, near, near / high,
+              with_fixes);
+  EXPECT_GT(near, 5.0 * with_fixes);
+  EXPECT_GT(high, 5.0 * with_fixes);
+
+  const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", "mujoco.mu=0.34",
+                                                  "sensors.dropouts=[{start=8.0,duration=10.0}]"}));
+  const RunLog& log = o.run.log;
+  const std::vector<double> t = log.column("t_s"), ex = log.column("est_err_x_m"),
+                            ey = log.column("est_err_y_m"), sx = log.column("sd_x_m"),
+                            sy = log.column("sd_y_m"), e = log.column("est_err_pos_m");
+  double worst = 0.0, at_end_of_dropout = 0.0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < 18.0) at_end_of_dropout = e[k];
+    if (t[k] >= 19.5) worst = std::max({worst, std::abs(ex[k]) / sx[k], std::abs(ey[k]) / sy[k]});
+  }
+  std::printf("fixes lost 8-18 s at mu 0.34: estimation error at 18 s %.3g m; worst |error| / "
+              "sigma from 19.5 s %.2f\n", at_end_of_dropout, worst);
+  EXPECT_LE(worst, 3.0);
 }
 
 // Fixes lost for 3 s on the tight circle at mu 0.8: the path is kept (truth error <= 5 cm)

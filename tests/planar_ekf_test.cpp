@@ -24,7 +24,7 @@ EkfState random_state(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   EkfState x;
   x << 5 * u(rng), 5 * u(rng), 3 * u(rng), 0.05 * u(rng), 2.0 * u(rng), 0.01 * u(rng),
-      0.1 * u(rng);
+      0.1 * u(rng), 0.02 * u(rng);
   return x;
 }
 

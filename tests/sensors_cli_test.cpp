@@ -1,5 +1,7 @@
 // [sensors], [estimator], [nominal] through the real binary: bad input is one line naming
 // the key, exit 2, nothing written; an EKF run logs its estimate and metrics.
+#include <nlohmann/json.hpp>
+
 #include "cli_support.hpp"
 
 namespace skidpad::test {
@@ -42,6 +44,23 @@ TEST_F(SensorsCli, EkfRunLogsEstimateAndMetrics) {
   const std::string metrics = slurp(dir_ / "r" / "metrics.json");
   for (const char* k : {"\"estimation\"", "rms_position_m", "rms_skid_mps", "nees_mean"})
     EXPECT_NE(metrics.find(k), std::string::npos) << k;
+}
+
+// The friction study with real sensors: mu* of twisting on the tight circle with the field
+// sensors and the EKF within 5% of the oracle's (a sweep varies sensors.* keys like any other).
+TEST_F(SensorsCli, CriticalFrictionWithFieldSensorsIsTheOraclesWithinFivePercent) {
+  auto mu_star = [&](const std::string& sets, const char* out) {
+    const Outcome o = run("sweep " + scenario_path("tight-circle") +
+                          " --mu 0.25:0.45:5 --controller twisting --set simulation.duration=12 " +
+                          sets + " --jobs 2 --out " + out);
+    EXPECT_EQ(o.status, 0) << o.err;
+    const nlohmann::json r = nlohmann::json::parse(slurp(dir_ / out / "results.json"));
+    return r["critical"][0]["mu_star"].get<double>();
+  };
+  const double oracle = mu_star("", "oracle"), field = mu_star("--set sensors.profile=field", "field");
+  std::printf("[          ] tight circle, twisting: mu* oracle %.4g, field %.4g (%+.1f%%)\n", oracle,
+              field, 100.0 * (field / oracle - 1.0));
+  EXPECT_NEAR(field, oracle, 0.05 * oracle);
 }
 
 }  // namespace

@@ -428,6 +428,7 @@ const std::map<std::string, Setter>& key_table() {
     t["estimator.init_position"] = num([](Scenario& s) -> double& { return s.estimator.init_position; });
     t["estimator.init_theta"] = num([](Scenario& s) -> double& { return s.estimator.init_theta; });
     t["estimator.init_velocity"] = num([](Scenario& s) -> double& { return s.estimator.init_velocity; });
+    t["estimator.init_encoder_scale"] = num([](Scenario& s) -> double& { return s.estimator.init_encoder_scale; });
     // [nominal]: scale factors of the controller's and torque map's model
     t["nominal.mass"] = num([](Scenario& s) -> double& { return s.nominal.mass; });
     t["nominal.yaw_inertia"] = num([](Scenario& s) -> double& { return s.nominal.yaw_inertia; });

@@ -19,13 +19,13 @@ PlanarEkf initial_filter(const EstimatorConfig& c, const SensorsConfig& s, const
   q.b_a = std::max(s.accel_walk, 1e-9);
   const double sd[ekf_dim] = {c.init_position, c.init_position, c.init_theta, c.init_velocity,
                               c.init_velocity, std::max(std::abs(s.gyro_bias), 1e-6),
-                              std::max(std::abs(s.accel_bias), 1e-4)};
+                              std::max(std::abs(s.accel_bias), 1e-4), c.init_encoder_scale};
   EkfCov P0 = EkfCov::Zero();
   EkfState x0;
-  x0 << initial.p_WM.x(), initial.p_WM.y(), initial.theta, initial.v_x, initial.v_y, 0.0, 0.0;
+  x0 << initial.p_WM.x(), initial.p_WM.y(), initial.theta, initial.v_x, initial.v_y, 0.0, 0.0, 0.0;
   for (int i = 0; i < ekf_dim; ++i) {
     P0(i, i) = sd[i] * sd[i];
-    if (i < 5) x0[i] += sd[i] * noise();  // the biases' error is the sensors' own bias
+    if (i < 5) x0[i] += sd[i] * noise();  // the biases' and scale's errors are the sensors' own
   }
   return PlanarEkf(model, q, c.gate, x0, P0);
 }

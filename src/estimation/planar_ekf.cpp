@@ -9,7 +9,7 @@
 namespace skidpad {
 namespace {
 
-enum : int { PX, PY, TH, VX, VY, BG, BA };
+enum : int { PX, PY, TH, VX, VY, BG, BA, KE };
 constexpr double v_min = 1e-6;  // below this speed the skid is taken as fully damped [m/s]
 
 // The skid step of (6), v_x+ = beta + (v_x - beta) E with a = c / v, beta = v_y omega / a,
@@ -106,7 +106,7 @@ void PlanarEkf::predict(const ImuInput& u, double dt) {
   const EkfCov F = ekf_transition_jacobian(model_, x_, u, dt);
   x_ = ekf_transition(model_, x_, u, dt);
   P_ = F * P_ * F.transpose();
-  const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, q_.v_x, q_.v_y, q_.b_g, q_.b_a};
+  const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, q_.v_x, q_.v_y, q_.b_g, q_.b_a, q_.k_e};
   for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * dt;
 }
 
@@ -129,10 +129,13 @@ bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu,
 
 bool PlanarEkf::update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
                                 const ImuInput& u) {
+  const double scale = 1.0 + x_[KE], omega = u.gyro_z - x_[BG];
   Eigen::Matrix<double, 2, ekf_dim> H = Eigen::Matrix<double, 2, ekf_dim>::Zero();
-  H(0, VY) = 1.0;
-  H(1, BG) = -1.0;
-  const Eigen::Vector2d nu(z[0] - x_[VY], z[1] - (u.gyro_z - x_[BG]));
+  H(0, VY) = scale;
+  H(0, KE) = x_[VY];
+  H(1, BG) = -scale;
+  H(1, KE) = omega;
+  const Eigen::Vector2d nu(z[0] - scale * x_[VY], z[1] - scale * omega);
   return update<2>(nu, H, R);
 }
 

@@ -443,7 +443,7 @@ std::vector<std::string> MujocoPlant::extra_columns() const {
               "est_err_vx_mps",   "est_err_vy_mps",    "est_err_vtheta_mps", "sd_x_m",
               "sd_y_m",           "sd_theta_rad",      "sd_vx_mps",          "sd_vy_mps",
               "gyro_bias_radps",  "est_gyro_bias_radps", "accel_bias_mps2",  "est_accel_bias_mps2",
-              "nees",             "fixes_fused",       "fixes_gated",        "encoders_gated"});
+              "est_encoder_scale", "nees",             "fixes_fused",       "fixes_gated",        "encoders_gated"});
   return c;
 }
 
@@ -481,6 +481,7 @@ void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>&
                            x[5],
                            suite_->accel_bias(),
                            x[6],
+                           x[7],
                            nees,
                            static_cast<double>(n.fixes_fused),
                            static_cast<double>(n.fixes_gated),

@@ -23,14 +23,15 @@ enum class SkidModel {
 struct EstimatorConfig {
   std::optional<EstimatorType> type;  // unset: oracle with the oracle profile, else ekf
   SkidModel skid_model = SkidModel::skid;
-  double vx_noise = 0.5;        // process noise on v_x [m/s^2/sqrt(Hz)] (model error of (6))
-  double vy_noise = 0.05;       // on v_y beyond the accelerometer's white noise [m/s^2/sqrt(Hz)]
+  double vx_noise = 0.05;       // process noise on v_x [m/s^2/sqrt(Hz)] (model error of (6))
+  double vy_noise = 0.005;      // on v_y beyond the accelerometer's white noise [m/s^2/sqrt(Hz)]
   double pose_noise = 0.002;    // on the position of M [m/sqrt(s)]
   double encoder_slip = 0.01;   // rim speed minus ground speed, one sigma [m/s]
   double gate = 0.9999;         // Mahalanobis gate: chi-square probability, in (0, 1)
   double init_position = 0.01;  // initial one-sigma of the estimate: position [m]
   double init_theta = 0.01;     // heading [rad]
   double init_velocity = 0.05;  // v_x, v_y [m/s]
+  double init_encoder_scale = 0.02;  // encoder scale error [-]
 
   // Throws std::invalid_argument("estimator.<key>: problem (value)"), also for an oracle
   // estimator with a sensor profile that has no ideal sensors.

@@ -8,6 +8,8 @@
 //   4     v_y        longitudinal velocity of N, body [m/s]
 //   5     b_g        gyro z bias [rad/s]
 //   6     b_a        accelerometer forward (y) bias [m/s^2]
+//   7     k_e        encoder scale error [-]: the encoders read (1 + k_e) times the rim-free
+//                    truth (a wrong nominal wheel radius, a loaded tyre's rolling radius)
 // Inputs (an IMU at N, each sample): gyro z and accelerometer y; the yaw rate is
 // omega = gyro_z - b_g. Over a step dt (the IMU period), with theta_m = theta + omega dt / 2:
 //   p+     = p + dt ((v_x - d omega) e_t(theta_m) + v_y e_l(theta_m))   M = N + d e_l
@@ -15,8 +17,8 @@
 //   v_x+   = skid: the exact step of (6) with its rate frozen over dt, as core's skid_step;
 //            random walk: v_x
 //   v_y+   = v_y + dt (accel_y - b_a - omega v_x)   (N's forward acceleration, turning frame)
-//   b+     = b
-// Measurements: the encoders' (v_y, omega) from count differences; a position fix of a site
+//   b+     = b, k_e+ = k_e
+// Measurements: the encoders' (v_y, omega) (1 + k_e) from count differences; a fix of a site
 // at a fixed offset from M in the body frame, optionally with the heading.
 
 #include <Eigen/Core>
@@ -25,7 +27,7 @@
 
 namespace skidpad {
 
-inline constexpr int ekf_dim = 7;
+inline constexpr int ekf_dim = 8;
 using EkfState = Eigen::Matrix<double, ekf_dim, 1>;
 using EkfCov = Eigen::Matrix<double, ekf_dim, ekf_dim>;
 
@@ -47,10 +49,11 @@ struct ImuInput {
 struct EkfProcessNoise {
   double pose = 0.002;     // p_x, p_y [m/sqrt(s)]
   double theta = 8.7e-5;   // heading: the gyro's white noise [rad/sqrt(s)]
-  double v_x = 0.5;        // [m/s/sqrt(s)]
-  double v_y = 0.05;       // [m/s/sqrt(s)]
+  double v_x = 0.05;       // [m/s/sqrt(s)]
+  double v_y = 0.005;      // [m/s/sqrt(s)]
   double b_g = 1e-6;       // gyro bias walk [rad/s/sqrt(s)]
   double b_a = 1e-5;       // accelerometer bias walk [m/s^2/sqrt(s)]
+  double k_e = 1e-5;       // encoder scale [1/sqrt(s)]
 };
 
 EkfState ekf_transition(const EkfModel& model, const EkfState& x, const ImuInput& u, double dt);
@@ -70,7 +73,7 @@ class PlanarEkf {
 
   void predict(const ImuInput& u, double dt);
   // Encoders: z = (v_y [m/s], omega [rad/s]) with covariance R; u is the IMU sample of this
-  // step (omega is predicted as gyro_z - b_g). Returns false when gated out.
+  // step (predicted: (1 + k_e) (v_y, gyro_z - b_g)). Returns false when gated out.
   bool update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R, const ImuInput& u);
   // A fix of the site's position (sigma per axis [m]) and, if heading_sigma > 0, the heading.
   bool update_fix(const Eigen::Vector2d& p, double sigma, double heading, double heading_sigma);

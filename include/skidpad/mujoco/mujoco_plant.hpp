@@ -61,7 +61,8 @@ class MujocoPlant final : public Plant {
   // map there); fn_*_N (mean normal force); tau_*_Nm; omega_*_radps; z_N_m (height of N);
   // tilt_rad (chassis z axis from vertical); qpos_0 .. qpos_<nq-1> for re-rendering.
   // With the EKF also est_* (the estimate the controller saw), est_err_* (estimate minus
-  // truth), sd_* (its one-sigma), the true and estimated IMU biases, nees (normalised
+  // truth), sd_* (its one-sigma), the true and estimated IMU biases, the
+  // estimated encoder scale error, nees (normalised
   // estimation error squared of (x, y, theta, v_x, v_y), 5 degrees of freedom) and the
   // counts of fused and gated fixes and gated encoder readings.
   std::vector<std::string> extra_columns() const override;
