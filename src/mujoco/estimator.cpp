@@ -5,18 +5,10 @@
 #include <stdexcept>
 
 #include "skidpad/core/frames.hpp"
+#include "skidpad/mujoco/sensor_address.hpp"
 
 namespace skidpad {
 namespace {
-
-int sensor_adr(const mjModel* m, const std::string& file, const char* name, mjtSensor type,
-               const char* type_name) {
-  const int id = mj_name2id(m, mjOBJ_SENSOR, name);
-  if (id < 0 || m->sensor_type[id] != type)
-    throw std::invalid_argument("mujoco.model: " + file + ": no " + type_name +
-                                " sensor named '" + name + "'");
-  return m->sensor_adr[id];
-}
 
 Eigen::Quaterniond quat(const Eigen::Vector4d& q) { return {q[0], q[1], q[2], q[3]}; }
 
@@ -24,12 +16,12 @@ Eigen::Quaterniond quat(const Eigen::Vector4d& q) { return {q[0], q[1], q[2], q[
 
 SensorLayout SensorLayout::find(const mjModel* m, const std::string& file) {
   SensorLayout s;
-  s.M_pos = sensor_adr(m, file, "M_pos", mjSENS_FRAMEPOS, "framepos");
-  s.M_quat = sensor_adr(m, file, "M_quat", mjSENS_FRAMEQUAT, "framequat");
-  s.N_vel = sensor_adr(m, file, "N_vel", mjSENS_VELOCIMETER, "velocimeter");
-  s.N_gyro = sensor_adr(m, file, "N_gyro", mjSENS_GYRO, "gyro");
-  s.left_omega = sensor_adr(m, file, "left_omega", mjSENS_JOINTVEL, "jointvel");
-  s.right_omega = sensor_adr(m, file, "right_omega", mjSENS_JOINTVEL, "jointvel");
+  s.M_pos = sensor_address(m, file, "M_pos", mjSENS_FRAMEPOS, "framepos");
+  s.M_quat = sensor_address(m, file, "M_quat", mjSENS_FRAMEQUAT, "framequat");
+  s.N_vel = sensor_address(m, file, "N_vel", mjSENS_VELOCIMETER, "velocimeter");
+  s.N_gyro = sensor_address(m, file, "N_gyro", mjSENS_GYRO, "gyro");
+  s.left_omega = sensor_address(m, file, "left_omega", mjSENS_JOINTVEL, "jointvel");
+  s.right_omega = sensor_address(m, file, "right_omega", mjSENS_JOINTVEL, "jointvel");
   return s;
 }
 

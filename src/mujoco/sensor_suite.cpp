@@ -6,18 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "skidpad/mujoco/sensor_address.hpp"
+
 
 namespace skidpad {
 namespace {
-
-int adr_by_name(const mjModel* m, const std::string& file, const char* name, mjtSensor type,
-                const char* type_name) {
-  const int id = mj_name2id(m, mjOBJ_SENSOR, name);
-  if (id < 0 || m->sensor_type[id] != type)
-    throw std::invalid_argument("mujoco.model: " + file + ": no " + type_name +
-                                " sensor named '" + name + "'");
-  return m->sensor_adr[id];
-}
 
 // The address of the sensor of `type` on site `site`, or -1.
 int adr_of_site(const mjModel* m, mjtSensor type, int site) {
@@ -48,10 +41,10 @@ SensorSuite::SensorSuite(const mjModel* m, const std::string& file, const Sensor
       noise_(config.seed),
       gyro_(config.gyro_density, config.gyro_walk, config.gyro_bias),
       accel_(config.accel_density, config.accel_walk, config.accel_bias) {
-  adr_angle_[0] = adr_by_name(m, file, "left_angle", mjSENS_JOINTPOS, "jointpos");
-  adr_angle_[1] = adr_by_name(m, file, "right_angle", mjSENS_JOINTPOS, "jointpos");
-  adr_gyro_ = adr_by_name(m, file, "N_gyro", mjSENS_GYRO, "gyro");
-  adr_acc_ = adr_by_name(m, file, "N_acc", mjSENS_ACCELEROMETER, "accelerometer");
+  adr_angle_[0] = sensor_address(m, file, "left_angle", mjSENS_JOINTPOS, "jointpos");
+  adr_angle_[1] = sensor_address(m, file, "right_angle", mjSENS_JOINTPOS, "jointpos");
+  adr_gyro_ = sensor_address(m, file, "N_gyro", mjSENS_GYRO, "gyro");
+  adr_acc_ = sensor_address(m, file, "N_acc", mjSENS_ACCELEROMETER, "accelerometer");
   fix_site_ = mj_name2id(m, mjOBJ_SITE, config.fix_site.c_str());
   if (fix_site_ < 0)
     throw std::invalid_argument("sensors.fix_site: no site named '" + config.fix_site + "' in " +
