@@ -181,7 +181,9 @@ TEST(EkfOnMujoco, NominalMismatchKeepsTheSlidingModeLawsWithinTwiceTheirError) {
                              .m.position.rms_settled;
     std::printf("%s, paper circle on MuJoCo: RMS after 20 s nominal %.3g m, mass +20%% and wheel "
                 "radius -2%% %.3g m (%.2fx)\n", law, nominal, wrong, wrong / nominal);
-    if (std::string(law) != "kanayama") EXPECT_LE(wrong, 2.0 * nominal) << law;
+    if (std::string(law) != "kanayama") {
+      EXPECT_LE(wrong, 2.0 * nominal) << law;
+    }
   }
 }
 
