@@ -10,7 +10,7 @@ namespace {
 class SensorsCli : public CliTest {};
 
 TEST_F(SensorsCli, BadSensorAndEstimatorKeys) {
-  const std::string circle = scenario_path("paper-circle") + " --plant mujoco";
+  const std::string circle = "run " + scenario_path("paper-circle") + " --plant mujoco";
   expect_bad_input(circle + " --set sensors.profile=perfect", {"--set", "sensors.profile", "perfect"});
   expect_bad_input(circle + " --set sensors.fix_noise=0.01", {"sensors.fix_noise", "oracle profile"});
   expect_bad_input(circle + " --set sensors.profile=field --set sensors.fix_nois=0.01",
@@ -27,14 +27,14 @@ TEST_F(SensorsCli, BadSensorAndEstimatorKeys) {
   expect_bad_input(circle + " --set sensors.profile=lab --set estimator.skid_model=magic",
                    {"estimator.skid_model", "random_walk"});
   expect_bad_input(circle + " --set nominal.mass=-1", {"nominal.mass", "> 0"});
-  expect_bad_input(scenario_path("paper-circle") + " --set sensors.profile=field",
+  expect_bad_input("run " + scenario_path("paper-circle") + " --set sensors.profile=field",
                    {"sensors.profile", "MuJoCo plant"});
   expect_bad_input(circle + " --set sensors.profile=field --set sensors.dropouts=[{start=1,duration=0}]",
                    {"sensors.dropouts[0].duration", "> 0"});
 }
 
 TEST_F(SensorsCli, EkfRunLogsEstimateAndMetrics) {
-  const Outcome o = run(scenario_path("paper-circle") +
+  const Outcome o = run("run " + scenario_path("paper-circle") +
                         " --plant mujoco --set simulation.duration=3 --set sensors.profile=field"
                         " --set sensors.dropouts=[{start=1,duration=0.5}] --out r");
   ASSERT_EQ(o.status, 0) << o.err;
