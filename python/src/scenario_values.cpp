@@ -200,6 +200,54 @@ const std::map<std::string, Getter>& getters() {
     t["mujoco.traction.k"] = get([m](const Scenario& s) { return m(s).traction_gains.k; });
     t["mujoco.traction.phi"] = get([m](const Scenario& s) { return m(s).traction_gains.phi; });
     t["mujoco.traction.v_min"] = get([m](const Scenario& s) { return m(s).traction_gains.v_min; });
+    // [sensors], [estimator], [nominal]
+    t["sensors.profile"] = get([](const Scenario& s) { return std::string(profile_name(s.sensors.profile)); });
+    t["sensors.encoder_cpr"] = get([](const Scenario& s) { return s.sensors.encoder_cpr; });
+    t["sensors.encoder_rate"] = get([](const Scenario& s) { return s.sensors.encoder_rate; });
+    t["sensors.imu_rate"] = get([](const Scenario& s) { return s.sensors.imu_rate; });
+    t["sensors.gyro_density"] = get([](const Scenario& s) { return s.sensors.gyro_density; });
+    t["sensors.gyro_walk"] = get([](const Scenario& s) { return s.sensors.gyro_walk; });
+    t["sensors.gyro_bias"] = get([](const Scenario& s) { return s.sensors.gyro_bias; });
+    t["sensors.accel_density"] = get([](const Scenario& s) { return s.sensors.accel_density; });
+    t["sensors.accel_walk"] = get([](const Scenario& s) { return s.sensors.accel_walk; });
+    t["sensors.accel_bias"] = get([](const Scenario& s) { return s.sensors.accel_bias; });
+    t["sensors.fix_site"] = get([](const Scenario& s) { return s.sensors.fix_site; });
+    t["sensors.fix_rate"] = get([](const Scenario& s) { return s.sensors.fix_rate; });
+    t["sensors.fix_noise"] = get([](const Scenario& s) { return s.sensors.fix_noise; });
+    t["sensors.fix_latency"] = get([](const Scenario& s) { return s.sensors.fix_latency; });
+    t["sensors.fix_heading"] = get([](const Scenario& s) { return s.sensors.fix_heading; });
+    t["sensors.fix_heading_noise"] = get([](const Scenario& s) { return s.sensors.fix_heading_noise; });
+    t["sensors.seed"] = get([](const Scenario& s) { return s.sensors.seed; });
+    t["sensors.dropouts"] = [](const Scenario& s) {
+      py::list out;
+      for (const FixDropout& d : s.sensors.dropouts) {
+        py::dict e;
+        e["start"] = d.start, e["duration"] = d.duration;
+        out.append(e);
+      }
+      return py::object(out);
+    };
+    t["estimator.type"] = [](const Scenario& s) {  // None: follows the profile
+      if (!s.estimator.type) return py::object(py::none());
+      return py::object(py::str(*s.estimator.type == EstimatorType::ekf ? "ekf" : "oracle"));
+    };
+    t["estimator.skid_model"] = get([](const Scenario& s) {
+      return std::string(s.estimator.skid_model == SkidModel::skid ? "skid" : "random_walk");
+    });
+    t["estimator.vx_noise"] = get([](const Scenario& s) { return s.estimator.vx_noise; });
+    t["estimator.vy_noise"] = get([](const Scenario& s) { return s.estimator.vy_noise; });
+    t["estimator.pose_noise"] = get([](const Scenario& s) { return s.estimator.pose_noise; });
+    t["estimator.encoder_slip"] = get([](const Scenario& s) { return s.estimator.encoder_slip; });
+    t["estimator.gate"] = get([](const Scenario& s) { return s.estimator.gate; });
+    t["estimator.init_position"] = get([](const Scenario& s) { return s.estimator.init_position; });
+    t["estimator.init_theta"] = get([](const Scenario& s) { return s.estimator.init_theta; });
+    t["estimator.init_velocity"] = get([](const Scenario& s) { return s.estimator.init_velocity; });
+    t["estimator.init_encoder_scale"] = get([](const Scenario& s) { return s.estimator.init_encoder_scale; });
+    t["nominal.mass"] = get([](const Scenario& s) { return s.nominal.mass; });
+    t["nominal.yaw_inertia"] = get([](const Scenario& s) { return s.nominal.yaw_inertia; });
+    t["nominal.wheel_radius"] = get([](const Scenario& s) { return s.nominal.wheel_radius; });
+    t["nominal.half_track"] = get([](const Scenario& s) { return s.nominal.half_track; });
+    t["nominal.d"] = get([](const Scenario& s) { return s.nominal.d; });
     return t;
   }();
   return t;
