@@ -119,6 +119,68 @@ TEST(MetricsAccumulator, ALogThatLeavesTheBallAtTheEndNeverConverges) {
   EXPECT_FALSE(compute_metrics(run, MetricsConfig{}, kTe).convergence_time);
   run.log = synthetic_log(4.0, [](const std::string&, long) { return 0.0; });
   EXPECT_EQ(compute_metrics(run, MetricsConfig{}, kTe).convergence_time, 0.0);
+
+}
+
+// compute_metrics on a synthetic log whose every figure is known in closed form: 10 s at
+// te = 0.01 s (1001 samples); the position error 0.5 m (x~ 0.3, y~ 0.4) before t = 2 s and
+// 0.002 m after; w~1 alternating +-1 each sample, w~2 = 0.5 t; s1 = 0.1, s2 = -0.2, ds = 0;
+// torques +-3 N m alternating (left) and 1 N m (right), wheels at 2 and 0 rad/s.
+RunResult synthetic_run() {
+  RunResult r;
+  r.log = synthetic_log(10.0, [](const std::string& c, long k) {
+    const bool early = k < 200;
+    const double sign = k % 2 == 0 ? 1.0 : -1.0;
+    if (c == "x_err_m") return early ? 0.3 : 0.0;
+    if (c == "y_err_m") return early ? 0.4 : 0.002;
+    if (c == "s1_mps") return 0.1;
+    if (c == "s2_mps") return -0.2;
+    if (c == "w1_tilde_mps3") return sign;
+    if (c == "w2_tilde_mps3") return 0.5 * static_cast<double>(k) * kTe;
+    if (c == "tau_left_Nm") return 3.0 * sign;
+    if (c == "tau_right_Nm") return 1.0;
+    if (c == "omega_left_radps") return 2.0;
+    return 0.0;
+  });
+  return r;
+}
+
+TEST(ComputeMetrics, KnownAnswersOnASyntheticLog) {
+  MetricsConfig config;
+  config.settle_time = 5.0, config.tol_pos = 0.01, config.tol_theta = 0.01;
+  const Metrics m = compute_metrics(synthetic_run(), config, kTe);
+  EXPECT_EQ(m.status, "ok");
+  EXPECT_NEAR(m.duration, 10.0, 1e-12);
+  EXPECT_NEAR(m.position.rms, std::sqrt((200 * 0.25 + 801 * 0.002 * 0.002) / 1001.0), 1e-12);
+  EXPECT_NEAR(m.position.max, 0.5, 1e-12);
+  EXPECT_NEAR(m.position.rms_settled, 0.002, 1e-12);  // the 501 samples from t = 5 s on
+  EXPECT_NEAR(m.position.max_settled, 0.002, 1e-12);
+  EXPECT_NEAR(m.errors.at("x_err_m").rms, 0.3 * std::sqrt(200.0 / 1001.0), 1e-12);
+  EXPECT_EQ(m.errors.at("x_err_m").max_settled, 0.0);
+  ASSERT_TRUE(m.convergence_time.has_value());
+  EXPECT_NEAR(*m.convergence_time, 2.0, 1e-12);  // the first sample after the last outside
+  EXPECT_NEAR(m.s1_steady, 0.1, 1e-15);
+  EXPECT_NEAR(m.s2_steady, 0.2, 1e-15);
+  EXPECT_NEAR(m.w1_tv_rate, 2.0 * 1000 / 10.0, 1e-9);      // a jump of 2 every sample
+  EXPECT_NEAR(m.w2_tv_rate, 0.5, 1e-9);                    // a ramp rises 5 in 10 s
+  EXPECT_NEAR(m.w1_tv_rate_settled, 2.0 * 500 / 5.0, 1e-9);
+  EXPECT_NEAR(m.phi1_max, 1.0, 1e-12);    // phi = ds' - w~ with ds = 0
+  EXPECT_NEAR(m.phi2_max, 0.5 * 9.99, 1e-9);  // the last sample has no difference
+  EXPECT_NEAR(m.plant.at("torque_tv_rate_Nmps"), 6.0 * 1000 / 10.0, 1e-9);
+  EXPECT_NEAR(m.plant.at("energy_J"), 3.0 * 2.0 * 10.0, 1e-9);  // |tau omega| = 6 W for 10 s
+  EXPECT_GT(m.w_hf_power, 0.9);  // the alternating +-1 sits at Nyquist: power 1, kept
+}
+
+TEST(ComputeMetrics, NoConvergenceWhenTheErrorEndsOutsideOrTheRunDiverged) {
+  MetricsConfig config;
+  config.settle_time = 5.0, config.tol_pos = 0.001, config.tol_theta = 0.01;
+  EXPECT_FALSE(compute_metrics(synthetic_run(), config, kTe).convergence_time);  // 2 mm > 1 mm
+  config.tol_pos = 0.01;
+  RunResult diverged = synthetic_run();
+  diverged.status = RunStatus::diverged;
+  const Metrics m = compute_metrics(diverged, config, kTe);
+  EXPECT_EQ(m.status, "diverged");
+  EXPECT_FALSE(m.convergence_time);
 }
 
 }  // namespace

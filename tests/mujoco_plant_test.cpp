@@ -85,30 +85,7 @@ TEST(MujocoPlant, MassAndTrackedPointFollowRobotParams) {
   EXPECT_NEAR(plant.truth().theta, 0.5, 1e-12);
 }
 
-// Issue 3, test 5: with exact sensors the estimate is the truth.
-TEST(MujocoPlant, EstimatorFromSensorsMatchesTruth) {
-  BodyState start;
-  start.theta = 0.4, start.v_y = 1.0;
-  MujocoPlant plant(MujocoConfig{}, RobotParams{}, start, te);
-  double pose = 0.0, velocity = 0.0, acceleration = 0.0;
-  for (int k = 0; k < 300; ++k) {
-    plant.advance(gentle(plant.time()), te);
-    const BodyState e = plant.measure(), t = plant.truth();
-    pose = std::max({pose, (e.p_WM - t.p_WM).norm(), std::abs(e.theta - t.theta)});
-    velocity = std::max({velocity, std::abs(e.v_x - t.v_x), std::abs(e.v_y - t.v_y),
-                         std::abs(e.v_theta - t.v_theta)});
-    if (k > 0)
-      acceleration = std::max({acceleration, std::abs(e.a_y - t.a_y),
-                               std::abs(e.a_theta - t.a_theta)});
-  }
-  std::printf("estimator - truth: pose %.3g, velocity %.3g, acceleration %.3g\n", pose, velocity,
-              acceleration);
-  EXPECT_LT(pose, 1e-9);
-  EXPECT_LT(velocity, 1e-9);
-  // The estimate is the mean over the last period, the truth the value at its end: they
-  // differ by about |jerk| te / 2 <= 1.5 * 0.005 = 0.0075 m/s^2, plus contact dynamics.
-  EXPECT_LT(acceleration, 0.02);
-}
+// Issue 3, test 5 (the estimator on a known motion) is in estimator_test.cpp.
 
 TEST(MujocoPlant, HeadingIsUnwrapped) {
   BodyState start;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "paper_loop.hpp"
+#include "skidpad/control/kanayama.hpp"
 #include "skidpad/control/twisting_controller.hpp"
 
 namespace skidpad {
@@ -74,6 +75,25 @@ TEST(SlidingModeControllers, ConstructorsRejectBadGains) {
   // smc1's defaults (k = 5, phi = 0.1) need te < 0.04 s.
   EXPECT_THROW(Smc1Controller(kConfig.sliding, {Smc1Gains{}, Smc1Gains{}}, 0.05, kRobot),
                std::invalid_argument);
+  // Every law checks its period, sliding gains and robot, not only make_controller.
+  EXPECT_THROW(Qc3Controller(kConfig.sliding, {Qc3Gains{}, Qc3Gains{}}, 0.0, kRobot),
+               std::invalid_argument);
+  SlidingGains no_decay = kConfig.sliding;
+  no_decay.lambda1 = 0.0;
+  EXPECT_THROW(SuperTwistingController(no_decay, {SuperTwistingGains{}, SuperTwistingGains{}},
+                                       kConfig.te, kRobot),
+               std::invalid_argument);
+  RobotParams flat = kRobot;
+  flat.l = 0.0;
+  EXPECT_THROW(KanayamaController(KanayamaGains{}, flat), std::invalid_argument);
+  // The twisting laws validate their gains even when built directly (h = 0 divides by 0).
+  ControllerConfig bad = kConfig;
+  bad.twisting1.lambda_M = bad.twisting1.lambda_m;
+  EXPECT_THROW(TwistingController(bad, kRobot), std::invalid_argument);
+  EXPECT_THROW(TwistingImplicitController(bad, kRobot), std::invalid_argument);
+  ControllerConfig no_period = kConfig;
+  no_period.te = 0.0;
+  EXPECT_THROW(TwistingImplicitController(no_period, kRobot), std::invalid_argument);
 }
 
 TEST(SlidingModeControllers, Qc3KeepsWTildeLipschitz) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -101,6 +102,14 @@ TEST(TwistingImplicit, NoNumericalChatteringAtLargeSamplingPeriods) {
     EXPECT_LT(imp.tv_rate, 1.05 * imp.phi_rate);
     EXPECT_LT(imp.s_max, expl.s_max);
   }
+}
+
+TEST(TwistingImplicit, RejectsANonPositiveStepAndBadGainsInReleaseBuildsToo) {
+  const TwistingGains g{1.0, 16.0};
+  EXPECT_THROW(twisting_implicit(g, 0.1, 0.0, 0.0), std::invalid_argument);  // h = 0
+  EXPECT_THROW(twisting_implicit(g, 0.1, 0.0, -0.01), std::invalid_argument);
+  EXPECT_THROW(twisting_implicit(TwistingGains{2.0, 1.0}, 0.1, 0.0, 0.01), std::invalid_argument);
+  EXPECT_NO_THROW(twisting_implicit(g, 0.1, 0.0, 0.01));
 }
 
 }  // namespace

@@ -4,28 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "skidpad/core/checks.hpp"
+
 namespace skidpad {
-namespace {
-
-void require_positive(const char* key, double value) {
-  if (!std::isfinite(value) || value <= 0.0)
-    throw std::invalid_argument(std::string(key) + ": must be finite and > 0 (" +
-                                std::to_string(value) + ")");
-}
-
-void require_finite(const char* key, double value) {
-  if (!std::isfinite(value))
-    throw std::invalid_argument(std::string(key) + ": must be finite (" + std::to_string(value) +
-                                ")");
-}
-
-// a divides b to within rounding: b / a is a whole number.
-bool divides(double a, double b) {
-  const double q = b / a;
-  return std::abs(q - std::round(q)) < 1e-9 * std::max(1.0, q);
-}
-
-}  // namespace
 
 void Scenario::validate() const {
   robot.validate();
@@ -43,19 +24,23 @@ void Scenario::validate() const {
   for (const auto& [key, value] : init) require_finite(key, value);
   controller.validate();
   require_positive("simulation.duration", simulation.duration);
+  require_in("simulation.duration", simulation.duration, 0.0, max_duration, "s");
+  if (simulation.duration / controller.te > max_periods)
+    throw std::invalid_argument(
+        "simulation.duration: " + number_text(simulation.duration) + " s is " +
+        number_text(simulation.duration / controller.te) + " periods of controller.te = " +
+        number_text(controller.te) + " s; at most " + number_text(max_periods) +
+        " (the log holds a row each)");
   require_positive("simulation.step", simulation.step);
-  if (simulation.plant == PlantKind::paper && !divides(simulation.step, controller.te))
-    throw std::invalid_argument("simulation.step: must divide controller.te (step = " +
-                                std::to_string(simulation.step) +
-                                ", te = " + std::to_string(controller.te) + ")");
-  if (simulation.plant == PlantKind::mujoco) mujoco.validate();
-  if (simulation.plant == PlantKind::mujoco && !divides(mujoco.timestep, controller.te))
-    throw std::invalid_argument("mujoco.timestep: must divide controller.te (timestep = " +
-                                std::to_string(mujoco.timestep) +
-                                ", te = " + std::to_string(controller.te) + ")");
-  if (!(metrics.settle_time >= 0.0) || !std::isfinite(metrics.settle_time))
-    throw std::invalid_argument("metrics.settle_time: must be finite and >= 0 (" +
-                                std::to_string(metrics.settle_time) + ")");
+  require_in("simulation.step", simulation.step, min_step, max_te, "s");
+  if (simulation.plant == PlantKind::paper)
+    require_divides("simulation.step", simulation.step, "controller.te", controller.te);
+  if (simulation.plant == PlantKind::mujoco) {
+    mujoco.validate();
+    require_in("mujoco.timestep", mujoco.timestep, min_step, max_te, "s");
+    require_divides("mujoco.timestep", mujoco.timestep, "controller.te", controller.te);
+  }
+  require_non_negative("metrics.settle_time", metrics.settle_time);
   require_positive("metrics.tol_pos", metrics.tol_pos);
   render.validate();
   require_positive("metrics.tol_theta", metrics.tol_theta);

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "skidpad/app/reference_csv.hpp"
+
 namespace skidpad {
 namespace {
 
@@ -20,6 +22,7 @@ struct Pending {  // keys that only make sense together, applied after all keys 
   const toml::array* segments = nullptr;
   double blend = 1.0;
   std::string csv;
+  std::string velocity_key;  // reference.v_yr or reference.v_thetar when given
 };
 
 struct Context {
@@ -63,20 +66,39 @@ std::string text(const toml::node& n, const std::string& key) {
   throw KeyError{key, "expected a string"};
 }
 
+// One field of an inline table: its name and what reads it (node, "<key>.<name>").
+struct Field {
+  const char* name;
+  std::function<void(const toml::node&, const std::string&)> read;
+};
+Field number_field(const char* name, double& into) {
+  return {name, [&into](const toml::node& n, const std::string& k) { into = number(n, k); }};
+}
+
+// Reads the table `key` field by field; any other field is unknown to `what` ("a patch").
+void read_fields(const toml::table& t, const std::string& key, const std::string& what,
+                 std::initializer_list<Field> fields) {
+  for (auto&& [k, v] : t) {
+    const std::string sub = key + "." + std::string(k.str());
+    const Field* f = std::find_if(fields.begin(), fields.end(),
+                                  [&](const Field& f) { return k.str() == f.name; });
+    if (f == fields.end()) {
+      std::string names;
+      for (const Field& g : fields) names += (names.empty() ? "" : ", ") + std::string(g.name);
+      throw KeyError{sub, "unknown key (" + what + " has " + names + ")"};
+    }
+    f->read(v, sub);
+  }
+}
+
 // A profile: a number (constant) or an inline table {c, A, omega, phi} (sinusoid).
 Profile profile(const toml::node& n, const std::string& key) {
   if (n.is_number()) return ConstantProfile{number(n, key)};
   const auto* t = n.as_table();
   if (!t) throw KeyError{key, "expected a number or a table {c, A, omega, phi}"};
   SinusoidProfile p;
-  for (auto&& [k, v] : *t) {
-    const std::string sub = key + "." + std::string(k.str());
-    if (k == "c") p.c = number(v, sub);
-    else if (k == "A") p.A = number(v, sub);
-    else if (k == "omega") p.omega = number(v, sub);
-    else if (k == "phi") p.phi = number(v, sub);
-    else throw KeyError{sub, "unknown key (a sinusoid has c, A, omega, phi)"};
-  }
+  read_fields(*t, key, "a sinusoid", {number_field("c", p.c), number_field("A", p.A),
+                                      number_field("omega", p.omega), number_field("phi", p.phi)});
   return p;
 }
 
@@ -103,6 +125,33 @@ Setter num(Member member) {
   };
 }
 
+// Number keys of one part of the scenario: each key and the field of Part it sets.
+template <class Part>
+void numbers(std::map<std::string, Setter>& t, Part& (*part)(Scenario&),
+             std::initializer_list<std::pair<const char*, double Part::*>> fields) {
+  for (const auto& [key, field] : fields) {
+    t[key] = [part, field](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      part(s).*field = number(n, k);
+    };
+  }
+}
+
+// A path from the scenario: absolute as it is, relative from the scenario file's directory.
+// Throws KeyError naming the path tried when no file is there.
+std::filesystem::path relative_to_scenario(const std::string& value, const Context& c,
+                                           const std::string& key) {
+  const std::filesystem::path given(value);
+  const std::filesystem::path path =
+      given.is_absolute() ? given
+      : c.base_dir.empty() ? (std::filesystem::current_path() / given).lexically_normal()
+                           : (std::filesystem::absolute(c.base_dir) / given).lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw KeyError{key, "no file '" + path.string() + "'" +
+                            (given.is_absolute() ? "" : " ('" + value + "' from the scenario's directory)")};
+  return path;
+}
+
 const std::map<std::string, Setter>& key_table() {
   static const std::map<std::string, Setter> table = [] {
     std::map<std::string, Setter> t;
@@ -110,19 +159,21 @@ const std::map<std::string, Setter>& key_table() {
       s.name = text(n, k);
     };
     // [robot]
-    t["robot.l"] = num([](Scenario& s) -> double& { return s.robot.l; });
-    t["robot.d"] = num([](Scenario& s) -> double& { return s.robot.d; });
-    t["robot.r"] = num([](Scenario& s) -> double& { return s.robot.r; });
-    t["robot.track"] = num([](Scenario& s) -> double& { return s.robot.track; });
-    t["robot.eps"] = num([](Scenario& s) -> double& { return s.robot.eps; });
-    t["robot.m"] = num([](Scenario& s) -> double& { return s.robot.m; });
-    t["robot.Gx"] = num([](Scenario& s) -> double& { return s.robot.Gx; });
+    numbers<RobotParams>(t, [](Scenario& s) -> RobotParams& { return s.robot; },
+            {{"robot.l", &RobotParams::l}, {"robot.d", &RobotParams::d},
+             {"robot.r", &RobotParams::r}, {"robot.track", &RobotParams::track},
+             {"robot.eps", &RobotParams::eps}, {"robot.m", &RobotParams::m},
+             {"robot.Gx", &RobotParams::Gx}});
     // [reference]
-    t["reference.v_yr"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+    t["reference.v_yr"] = [](Scenario& s, const toml::node& n, Context& c, const std::string& k) {
       s.reference.v_yr = profile(n, k);
+      c.pending.velocity_key = k;
     };
-    t["reference.v_thetar"] = [](Scenario& s, const toml::node& n, Context&,
-                                 const std::string& k) { s.reference.v_thetar = profile(n, k); };
+    t["reference.v_thetar"] = [](Scenario& s, const toml::node& n, Context& c,
+                                 const std::string& k) {
+      s.reference.v_thetar = profile(n, k);
+      c.pending.velocity_key = k;
+    };
     t["reference.segments"] = [](Scenario&, const toml::node& n, Context& c,
                                  const std::string& k) {
       c.pending.segments = n.as_array();
@@ -136,29 +187,32 @@ const std::map<std::string, Setter>& key_table() {
     };
     t["reference.x0"] = num([](Scenario& s) -> double& { return s.reference.p_WMr0.x(); });
     t["reference.y0"] = num([](Scenario& s) -> double& { return s.reference.p_WMr0.y(); });
-    t["reference.theta0"] = num([](Scenario& s) -> double& { return s.reference.theta_r0; });
-    t["reference.v_xr0"] = num([](Scenario& s) -> double& { return s.reference.v_xr0; });
+    numbers<ReferenceSpec>(t, [](Scenario& s) -> ReferenceSpec& { return s.reference; },
+            {{"reference.theta0", &ReferenceSpec::theta_r0},
+             {"reference.v_xr0", &ReferenceSpec::v_xr0}});
     // [initial]
     t["initial.x"] = num([](Scenario& s) -> double& { return s.initial.p_WM.x(); });
     t["initial.y"] = num([](Scenario& s) -> double& { return s.initial.p_WM.y(); });
-    t["initial.theta"] = num([](Scenario& s) -> double& { return s.initial.theta; });
-    t["initial.v_x"] = num([](Scenario& s) -> double& { return s.initial.v_x; });
-    t["initial.v_y"] = num([](Scenario& s) -> double& { return s.initial.v_y; });
-    t["initial.v_theta"] = num([](Scenario& s) -> double& { return s.initial.v_theta; });
-    t["initial.a_y"] = num([](Scenario& s) -> double& { return s.initial.a_y; });
-    t["initial.a_theta"] = num([](Scenario& s) -> double& { return s.initial.a_theta; });
+    numbers<BodyState>(t, [](Scenario& s) -> BodyState& { return s.initial; },
+            {{"initial.theta", &BodyState::theta}, {"initial.v_x", &BodyState::v_x},
+             {"initial.v_y", &BodyState::v_y}, {"initial.v_theta", &BodyState::v_theta},
+             {"initial.a_y", &BodyState::a_y}, {"initial.a_theta", &BodyState::a_theta}});
     // [controller]
     t["controller.type"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       s.controller.type = text(n, k);
     };
-    t["controller.te"] = num([](Scenario& s) -> double& { return s.controller.te; });
-    t["controller.lambda1"] = num([](Scenario& s) -> double& { return s.controller.sliding.lambda1; });
-    t["controller.lambda2"] = num([](Scenario& s) -> double& { return s.controller.sliding.lambda2; });
-    t["controller.lambda3"] = num([](Scenario& s) -> double& { return s.controller.sliding.lambda3; });
-    t["controller.lambda_m1"] = num([](Scenario& s) -> double& { return s.controller.twisting1.lambda_m; });
-    t["controller.lambda_M1"] = num([](Scenario& s) -> double& { return s.controller.twisting1.lambda_M; });
-    t["controller.lambda_m2"] = num([](Scenario& s) -> double& { return s.controller.twisting2.lambda_m; });
-    t["controller.lambda_M2"] = num([](Scenario& s) -> double& { return s.controller.twisting2.lambda_M; });
+    numbers<ControllerConfig>(t, [](Scenario& s) -> ControllerConfig& { return s.controller; },
+            {{"controller.te", &ControllerConfig::te}});
+    numbers<SlidingGains>(t, [](Scenario& s) -> SlidingGains& { return s.controller.sliding; },
+            {{"controller.lambda1", &SlidingGains::lambda1},
+             {"controller.lambda2", &SlidingGains::lambda2},
+             {"controller.lambda3", &SlidingGains::lambda3}});
+    numbers<TwistingGains>(t, [](Scenario& s) -> TwistingGains& { return s.controller.twisting1; },
+            {{"controller.lambda_m1", &TwistingGains::lambda_m},
+             {"controller.lambda_M1", &TwistingGains::lambda_M}});
+    numbers<TwistingGains>(t, [](Scenario& s) -> TwistingGains& { return s.controller.twisting2; },
+            {{"controller.lambda_m2", &TwistingGains::lambda_m},
+             {"controller.lambda_M2", &TwistingGains::lambda_M}});
     t["controller.K1"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       s.controller.K1 = number(n, k);
     };
@@ -192,12 +246,14 @@ const std::map<std::string, Setter>& key_table() {
     t["controller.smc1.k"] = pair([](Scenario& s, int i) -> double& { return s.controller.smc1[i].k; });
     t["controller.smc1.phi"] = pair([](Scenario& s, int i) -> double& { return s.controller.smc1[i].phi; });
     t["controller.smc1.K"] = pair([](Scenario& s, int i) -> double& { return s.controller.smc1_K[i]; });
-    t["controller.kanayama.Kx"] = num([](Scenario& s) -> double& { return s.controller.kanayama.Kx; });
-    t["controller.kanayama.Ky"] = num([](Scenario& s) -> double& { return s.controller.kanayama.Ky; });
-    t["controller.kanayama.Ktheta"] = num([](Scenario& s) -> double& { return s.controller.kanayama.Ktheta; });
+    numbers<KanayamaGains>(t, [](Scenario& s) -> KanayamaGains& { return s.controller.kanayama; },
+            {{"controller.kanayama.Kx", &KanayamaGains::Kx},
+             {"controller.kanayama.Ky", &KanayamaGains::Ky},
+             {"controller.kanayama.Ktheta", &KanayamaGains::Ktheta}});
     // [simulation]
-    t["simulation.duration"] = num([](Scenario& s) -> double& { return s.simulation.duration; });
-    t["simulation.step"] = num([](Scenario& s) -> double& { return s.simulation.step; });
+    numbers<SimulationConfig>(t, [](Scenario& s) -> SimulationConfig& { return s.simulation; },
+            {{"simulation.duration", &SimulationConfig::duration},
+             {"simulation.step", &SimulationConfig::step}});
     t["simulation.plant"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       const std::string v = text(n, k);
       if (v == "paper") s.simulation.plant = PlantKind::paper;
@@ -205,7 +261,8 @@ const std::map<std::string, Setter>& key_table() {
       else throw KeyError{k, "expected \"paper\" or \"mujoco\", got \"" + v + "\""};
     };
     // [render]
-    t["render.fps"] = num([](Scenario& s) -> double& { return s.render.fps; });
+    numbers<RenderConfig>(t, [](Scenario& s) -> RenderConfig& { return s.render; },
+            {{"render.fps", &RenderConfig::fps}, {"render.follow_tau", &RenderConfig::follow_tau}});
     t["render.width"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       s.render.width = whole(n, k);
     };
@@ -227,25 +284,30 @@ const std::map<std::string, Setter>& key_table() {
     t["render.fixed_lookat"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       s.render.fixed_lookat = vec3(n, k);
     };
-    t["render.follow_tau"] = num([](Scenario& s) -> double& { return s.render.follow_tau; });
     t["render.video"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       const auto* b = n.as_boolean();
       if (!b) throw KeyError{k, "expected true or false"};
       s.render.video = b->get();
     };
     // [metrics]
-    t["metrics.settle_time"] = num([](Scenario& s) -> double& { return s.metrics.settle_time; });
-    t["metrics.tol_pos"] = num([](Scenario& s) -> double& { return s.metrics.tol_pos; });
-    t["metrics.tol_theta"] = num([](Scenario& s) -> double& { return s.metrics.tol_theta; });
+    numbers<MetricsConfig>(t, [](Scenario& s) -> MetricsConfig& { return s.metrics; },
+            {{"metrics.settle_time", &MetricsConfig::settle_time},
+             {"metrics.tol_pos", &MetricsConfig::tol_pos},
+             {"metrics.tol_theta", &MetricsConfig::tol_theta}});
     // [mujoco] keys
-    t["mujoco.model"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
-      s.mujoco.model = text(n, k);
+    t["mujoco.model"] = [](Scenario& s, const toml::node& n, Context& c, const std::string& k) {
+      s.mujoco.model = relative_to_scenario(text(n, k), c, k).string();
     };
-    t["mujoco.timestep"] = num([](Scenario& s) -> double& { return s.mujoco.timestep; });
-    t["mujoco.mu"] = num([](Scenario& s) -> double& { return s.mujoco.mu; });
-    t["mujoco.mu_torsional"] = num([](Scenario& s) -> double& { return s.mujoco.mu_torsional; });
-    t["mujoco.mu_rolling"] = num([](Scenario& s) -> double& { return s.mujoco.mu_rolling; });
-    auto numbers = [](double* out, std::size_t count) {  // an array of exactly count numbers
+    numbers<MujocoConfig>(t, [](Scenario& s) -> MujocoConfig& { return s.mujoco; },
+            {{"mujoco.timestep", &MujocoConfig::timestep}, {"mujoco.mu", &MujocoConfig::mu},
+             {"mujoco.mu_torsional", &MujocoConfig::mu_torsional},
+             {"mujoco.mu_rolling", &MujocoConfig::mu_rolling},
+             {"mujoco.impratio", &MujocoConfig::impratio}, {"mujoco.slope", &MujocoConfig::slope},
+             {"mujoco.slope_direction", &MujocoConfig::slope_direction},
+             {"mujoco.torque_limit", &MujocoConfig::torque_limit},
+             {"mujoco.wheel_kp", &MujocoConfig::wheel_kp},
+             {"mujoco.wheel_ki", &MujocoConfig::wheel_ki}});
+    auto array_of = [](double* out, std::size_t count) {  // an array of exactly count numbers
       return [out, count](const toml::node& n, const std::string& k) {
         const auto* a = n.as_array();
         if (!a || a->size() != count)
@@ -253,11 +315,11 @@ const std::map<std::string, Setter>& key_table() {
         for (std::size_t i = 0; i < count; ++i) out[i] = number(*a->get(i), k);
       };
     };
-    t["mujoco.solref"] = [numbers](Scenario& s, const toml::node& n, Context&, const std::string& k) {
-      numbers(s.mujoco.solref.data(), s.mujoco.solref.size())(n, k);
+    t["mujoco.solref"] = [array_of](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      array_of(s.mujoco.solref.data(), s.mujoco.solref.size())(n, k);
     };
-    t["mujoco.solimp"] = [numbers](Scenario& s, const toml::node& n, Context&, const std::string& k) {
-      numbers(s.mujoco.solimp.data(), s.mujoco.solimp.size())(n, k);
+    t["mujoco.solimp"] = [array_of](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+      array_of(s.mujoco.solimp.data(), s.mujoco.solimp.size())(n, k);
     };
     t["mujoco.cone"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       const std::string v = text(n, k);
@@ -265,23 +327,21 @@ const std::map<std::string, Setter>& key_table() {
       else if (v == "pyramidal") s.mujoco.cone = ConeType::pyramidal;
       else throw KeyError{k, "expected \"elliptic\" or \"pyramidal\", got \"" + v + "\""};
     };
-    t["mujoco.impratio"] = num([](Scenario& s) -> double& { return s.mujoco.impratio; });
     t["mujoco.noslip_iterations"] = [](Scenario& s, const toml::node& n, Context&,
                                        const std::string& k) {
       const auto* i = n.as_integer();
       if (!i) throw KeyError{k, "expected an integer"};
+      if (i->get() < 0 || i->get() > max_noslip_iterations)
+        throw KeyError{k, "must be in [0, " + std::to_string(max_noslip_iterations) + "] (" +
+                              std::to_string(i->get()) + ")"};
       s.mujoco.noslip_iterations = static_cast<int>(i->get());
     };
-    t["mujoco.slope"] = num([](Scenario& s) -> double& { return s.mujoco.slope; });
-    t["mujoco.slope_direction"] = num([](Scenario& s) -> double& { return s.mujoco.slope_direction; });
-    t["mujoco.torque_limit"] = num([](Scenario& s) -> double& { return s.mujoco.torque_limit; });
-    t["mujoco.wheel_kp"] = num([](Scenario& s) -> double& { return s.mujoco.wheel_kp; });
-    t["mujoco.wheel_ki"] = num([](Scenario& s) -> double& { return s.mujoco.wheel_ki; });
-    t["mujoco.noise_position"] = num([](Scenario& s) -> double& { return s.mujoco.noise.position; });
-    t["mujoco.noise_angle"] = num([](Scenario& s) -> double& { return s.mujoco.noise.angle; });
-    t["mujoco.noise_velocity"] = num([](Scenario& s) -> double& { return s.mujoco.noise.velocity; });
-    t["mujoco.noise_gyro"] = num([](Scenario& s) -> double& { return s.mujoco.noise.gyro; });
-    t["mujoco.noise_wheel"] = num([](Scenario& s) -> double& { return s.mujoco.noise.wheel; });
+    numbers<SensorNoise>(t, [](Scenario& s) -> SensorNoise& { return s.mujoco.noise; },
+            {{"mujoco.noise_position", &SensorNoise::position},
+             {"mujoco.noise_angle", &SensorNoise::angle},
+             {"mujoco.noise_velocity", &SensorNoise::velocity},
+             {"mujoco.noise_gyro", &SensorNoise::gyro},
+             {"mujoco.noise_wheel", &SensorNoise::wheel}});
     t["mujoco.noise_seed"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       const auto* i = n.as_integer();
       if (!i || i->get() < 0) throw KeyError{k, "expected a non-negative integer"};
@@ -298,24 +358,18 @@ const std::map<std::string, Setter>& key_table() {
         const auto* tbl = a->get(i)->as_table();
         if (!tbl) throw KeyError{key, "expected a table"};
         FrictionPatch p;
-        for (auto&& [f, v] : *tbl) {
-          const std::string sub = key + "." + std::string(f.str());
-          if (f == "shape") {
-            const std::string shape = text(v, sub);
-            if (shape == "rectangle") p.shape = PatchShape::rectangle;
-            else if (shape == "disc") p.shape = PatchShape::disc;
-            else if (shape == "split") p.shape = PatchShape::split;
-            else throw KeyError{sub, "expected \"rectangle\", \"disc\" or \"split\", got \"" + shape + "\""};
-          } else if (f == "x") p.x = number(v, sub);
-          else if (f == "y") p.y = number(v, sub);
-          else if (f == "theta") p.theta = number(v, sub);
-          else if (f == "length") p.length = number(v, sub);
-          else if (f == "width") p.width = number(v, sub);
-          else if (f == "radius") p.radius = number(v, sub);
-          else if (f == "mu") p.mu = number(v, sub);
-          else if (f == "mu_right") p.mu_right = number(v, sub);
-          else throw KeyError{sub, "unknown key (a patch has shape, x, y, theta, length, width, radius, mu, mu_right)"};
-        }
+        const Field shape{"shape", [&p](const toml::node& v, const std::string& sub) {
+          const std::string shape = text(v, sub);
+          if (shape == "rectangle") p.shape = PatchShape::rectangle;
+          else if (shape == "disc") p.shape = PatchShape::disc;
+          else if (shape == "split") p.shape = PatchShape::split;
+          else throw KeyError{sub, "expected \"rectangle\", \"disc\" or \"split\", got \"" + shape + "\""};
+        }};
+        read_fields(*tbl, key, "a patch",
+                    {shape, number_field("x", p.x), number_field("y", p.y),
+                     number_field("theta", p.theta), number_field("length", p.length),
+                     number_field("width", p.width), number_field("radius", p.radius),
+                     number_field("mu", p.mu), number_field("mu_right", p.mu_right)});
         s.mujoco.patches.push_back(p);
       }
     };
@@ -359,34 +413,30 @@ void apply(Scenario& s, const toml::table& tbl, const std::string& prefix, Conte
   }
 }
 
-// The CSV of reference samples: a header naming t, v_yr, v_thetar, then numbers.
+// The CSV of reference samples (app/reference_csv.hpp).
 void load_reference_csv(Scenario& s, const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw KeyError{"reference.csv", "cannot open '" + path.string() + "'"};
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("t,v_yr,v_thetar", 0) != 0)
-    throw KeyError{"reference.csv", "'" + path.string() + "' must start with the header t,v_yr,v_thetar"};
-  std::vector<double> t, vy, vt;
-  for (int row = 2; std::getline(in, line); ++row) {
-    if (line.empty()) continue;
-    std::istringstream ls(line);
-    double a, b, c;
-    char k1, k2;
-    if (!(ls >> a >> k1 >> b >> k2 >> c) || k1 != ',' || k2 != ',')
-      throw KeyError{"reference.csv", "'" + path.string() + "' line " + std::to_string(row) +
-                                          ": expected three numbers"};
-    t.push_back(a);
-    vy.push_back(b);
-    vt.push_back(c);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (!(in && text << in.rdbuf()) && !in.eof())
+    throw KeyError{"reference.csv", "cannot read '" + path.string() + "'"};
+  ReferenceSamples r;
+  try {
+    r = parse_reference_csv(text.str());
+  } catch (const std::invalid_argument& e) {
+    throw KeyError{"reference.csv", "'" + path.string() + "' " + e.what()};
   }
-  s.reference.v_yr = make_spline(t, vy);
-  s.reference.v_thetar = make_spline(std::move(t), std::move(vt));
+  s.reference.v_yr = make_spline(r.t, std::move(r.v_yr));
+  s.reference.v_thetar = make_spline(std::move(r.t), std::move(r.v_thetar));
 }
 
 void finish(Scenario& s, Context& c) {
   if (c.pending.segments && !c.pending.csv.empty())
     throw KeyError{"reference.csv", "give either reference.segments or reference.csv"};
+  for (const auto& [given, key] : {std::pair{c.pending.segments != nullptr, "reference.segments"},
+                                   std::pair{!c.pending.csv.empty(), "reference.csv"}})
+    if (given && !c.pending.velocity_key.empty())
+      throw KeyError{key, std::string("give either ") + key + " or " + c.pending.velocity_key +
+                              " (both set the reference velocities)"};
   if (c.pending.segments) {
     SegmentsProfile vy, vt;
     vy.blend = vt.blend = c.pending.blend;
@@ -397,13 +447,8 @@ void finish(Scenario& s, Context& c) {
       const auto* seg = node.as_table();
       if (!seg) throw KeyError{key, "expected a table {duration, v_yr, v_thetar}"};
       double duration = 0.0, y = 0.0, th = 0.0;
-      for (auto&& [k, v] : *seg) {
-        const std::string sub = key + "." + std::string(k.str());
-        if (k == "duration") duration = number(v, sub);
-        else if (k == "v_yr") y = number(v, sub);
-        else if (k == "v_thetar") th = number(v, sub);
-        else throw KeyError{sub, "unknown key (a segment has duration, v_yr, v_thetar)"};
-      }
+      read_fields(*seg, key, "a segment", {number_field("duration", duration),
+                                            number_field("v_yr", y), number_field("v_thetar", th)});
       if (!(duration > 0.0)) throw KeyError{key + ".duration", "must be > 0"};
       vy.starts.push_back(start);
       vt.starts.push_back(start);
@@ -415,7 +460,8 @@ void finish(Scenario& s, Context& c) {
     s.reference.v_yr = vy;
     s.reference.v_thetar = vt;
   }
-  if (!c.pending.csv.empty()) load_reference_csv(s, c.base_dir / c.pending.csv);
+  if (!c.pending.csv.empty())
+    load_reference_csv(s, relative_to_scenario(c.pending.csv, c, "reference.csv"));
 }
 
 // "a.b=value" -> inserted into the table, parsing value as TOML (a bare word as a string).
@@ -462,13 +508,21 @@ std::string closest_key(const std::string& key) {
 
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf()) || std::filesystem::is_directory(file))
+    throw InputError(file.string() + ": cannot open the scenario file");
+  return parse_scenario(text.str(), file, overrides);
+}
+
+Scenario parse_scenario(std::string_view toml_text, const std::filesystem::path& file,
+                        const std::vector<std::string>& overrides) {
   const std::string where = file.string();
   toml::table root;
   try {
-    root = toml::parse_file(where);
+    root = toml::parse(toml_text, where);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
-    if (!std::filesystem::exists(file)) throw InputError(where + ": cannot open the scenario file");
     throw InputError(where + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": " +
                      std::string(e.description()));
   }

@@ -177,12 +177,23 @@ struct SweepCommands {
   std::vector<std::string> merge_dirs;  // merge's shard directories
 };
 
+// A study's subcommand with the scenario argument and the --set that every run takes.
+CLI::App* add_study_command(CLI::App& app, const char* name, const char* about,
+                            std::string& scenario, std::vector<std::string>& sets) {
+  CLI::App* cmd = app.add_subcommand(name, about);
+  cmd->add_option("scenario", scenario, "Scenario file (TOML)")->required();
+  cmd->add_option("--set", sets, "Override a scenario key in every run: section.key=value")
+      ->allow_extra_args(false);
+  return cmd;
+}
+
 void add_sweep_commands(CLI::App& app, SweepCommands& c) {
   SweepOptions& o = c.options;
-  c.sweep = app.add_subcommand(
-      "sweep", "Run a scenario on the MuJoCo plant over frictions, controllers and other keys; "
-               "find the critical friction mu* per controller");
-  c.sweep->add_option("scenario", o.scenario, "Scenario file (TOML)")->required();
+  c.sweep = add_study_command(
+      app, "sweep",
+      "Run a scenario on the MuJoCo plant over frictions, controllers and other keys; find the "
+      "critical friction mu* per controller",
+      o.scenario, o.sets);
   c.sweep->add_option("--mu", o.mu, "Frictions: start:stop:count (both ends included) or a,b,c")
       ->required();
   // One value an occurrence, so that a list option does not swallow the scenario after it.
@@ -192,8 +203,6 @@ void add_sweep_commands(CLI::App& app, SweepCommands& c) {
   c.sweep
       ->add_option("--vary", o.vary,
                    "Sweep another key too: section.key=start:stop:count or =a,b,c; repeatable")
-      ->allow_extra_args(false);
-  c.sweep->add_option("--set", o.sets, "Override a scenario key in every run: section.key=value")
       ->allow_extra_args(false);
   c.sweep->add_option("--jobs", o.jobs, "Worker processes at once (default: every core)")
       ->check(CLI::Range(1u, 4096u));
@@ -252,16 +261,15 @@ struct CompareCommand {
 
 void add_compare_command(CLI::App& app, CompareCommand& c) {
   CompareOptions& o = c.options;
-  c.cmd = app.add_subcommand(
-      "compare", "Run a scenario with each controller: a table, an overlaid figure and every "
-                 "run's files (exit 0 also when a run diverges: its row says so)");
-  c.cmd->add_option("scenario", o.scenario, "Scenario file (TOML)")->required();
+  c.cmd = add_study_command(app, "compare",
+                            "Run a scenario with each controller: a table, an overlaid figure "
+                            "and every run's files (exit 0 also when a run diverges: its row "
+                            "says so)",
+                            o.scenario, o.sets);
   c.cmd->add_option("--controllers", o.controllers,
                     "Controller types, comma-separated (default: all six)")
       ->delimiter(',');
   c.cmd->add_option("--plant", c.plant, "paper (the paper's model) or mujoco (contact physics)");
-  c.cmd->add_option("--set", o.sets, "Override a scenario key in every run: section.key=value")
-      ->allow_extra_args(false);
   c.cmd->add_option("--out", o.out, "Output directory (default compare/<scenario name>)");
 }
 

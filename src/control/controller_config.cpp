@@ -6,6 +6,7 @@
 
 #include "skidpad/control/sliding_mode_controllers.hpp"
 #include "skidpad/control/twisting_controller.hpp"
+#include "skidpad/core/checks.hpp"
 
 namespace skidpad {
 namespace {
@@ -15,30 +16,29 @@ std::string channel_key(const char* key, int i) {
 }
 }  // namespace
 
-void ControllerConfig::validate() const {
-  if (!std::isfinite(te) || te <= 0.0)
-    throw std::invalid_argument("controller.te: must be finite and > 0 (" + std::to_string(te) +
-                                ")");
+void ControllerConfig::validate() const { validate_as(type); }
+
+void ControllerConfig::validate_as(const std::string& law) const {
+  require_positive("controller.te", te);
+  require_in("controller.te", te, min_te, max_te, "s");
   sliding.validate();
   for (const auto& [K, name] : {std::pair{K1, "K1"}, std::pair{K2, "K2"}})
-    if (K && (!std::isfinite(*K) || *K <= 0.0))
-      throw std::invalid_argument(std::string("controller.") + name +
-                                  ": must be finite and > 0 (" + std::to_string(*K) + ")");
-  if (type == "twisting" || type == "twisting-implicit") {
+    if (K) require_positive(std::string("controller.") + name, *K);
+  if (law == "twisting" || law == "twisting-implicit") {
     twisting1.validate("1", K1.value_or(0.0));
     twisting2.validate("2", K2.value_or(0.0));
-  } else if (type == "qc3") {
+  } else if (law == "qc3") {
     for (int i = 0; i < 2; ++i) qc3[i].validate(channel_key("controller.qc3", i), qc3_C[i]);
-  } else if (type == "super-twisting") {
+  } else if (law == "super-twisting") {
     for (int i = 0; i < 2; ++i) super_twisting[i].validate(channel_key("controller.super_twisting", i));
-  } else if (type == "smc1") {
+  } else if (law == "smc1") {
     for (int i = 0; i < 2; ++i) smc1[i].validate(channel_key("controller.smc1", i), te, smc1_K[i]);
-  } else if (type == "kanayama") {
+  } else if (law == "kanayama") {
     kanayama.validate("controller.kanayama");
   } else {
     std::string known;
     for (const char* t : controller_types) known += (known.empty() ? "" : ", ") + std::string(t);
-    throw std::invalid_argument("controller.type: unknown controller '" + type + "' (known: " +
+    throw std::invalid_argument("controller.type: unknown controller '" + law + "' (known: " +
                                 known + ")");
   }
 }

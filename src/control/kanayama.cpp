@@ -31,10 +31,15 @@ Eigen::Vector2d kanayama(const KanayamaGains& g, const RobotParams& robot, const
   return {v, robot.l * omega};
 }
 
-KanayamaController::KanayamaController(const KanayamaGains& gains, const RobotParams& robot)
-    : gains_(gains), robot_(robot) {
-  gains_.validate("controller.kanayama");
+namespace {
+const KanayamaGains& validated(const KanayamaGains& gains) {
+  gains.validate("controller.kanayama");
+  return gains;
 }
+}  // namespace
+
+KanayamaController::KanayamaController(const KanayamaGains& gains, const RobotParams& robot)
+    : gains_(validated(gains)), robot_(robot.validated()) {}
 
 ControllerOutput KanayamaController::do_step(const ControllerInput& in) {
   ControllerOutput out;

@@ -1,6 +1,7 @@
 #include "skidpad/control/sliding_mode_controllers.hpp"
 
 #include "skidpad/control/twisting_implicit.hpp"
+#include "skidpad/core/checks.hpp"
 
 namespace skidpad {
 namespace {
@@ -17,11 +18,20 @@ ControllerOutput jerk_output(const SlidingState& sliding, const Eigen::Vector2d&
   return out;
 }
 
+// What every law on the sliding variables needs: a robot, sliding gains and a period.
+void validate_sliding_law(const SlidingGains& sliding, double te, const RobotParams& robot) {
+  robot.validate();
+  sliding.validate();
+  require_positive("controller.te", te);
+}
+
 }  // namespace
 
 TwistingImplicitController::TwistingImplicitController(const ControllerConfig& config,
                                                        const RobotParams& robot)
-    : config_(config), robot_(robot) {}
+    : config_(config), robot_(robot.validated()) {
+  config_.validate_as("twisting-implicit");
+}
 
 ControllerOutput TwistingImplicitController::do_step(const ControllerInput& in) {
   const SlidingState sl = sliding_state(robot_, config_.sliding, in.body, in.ref);
@@ -32,7 +42,9 @@ ControllerOutput TwistingImplicitController::do_step(const ControllerInput& in) 
 
 Qc3Controller::Qc3Controller(const SlidingGains& sliding, const std::array<Qc3Gains, 2>& gains,
                              double te, const RobotParams& robot)
-    : sliding_(sliding), te_(te), robot_(robot), law_{Qc3(gains[0]), Qc3(gains[1])} {}
+    : sliding_(sliding), te_(te), robot_(robot), law_{Qc3(gains[0]), Qc3(gains[1])} {
+  validate_sliding_law(sliding_, te_, robot_);
+}
 
 ControllerOutput Qc3Controller::do_step(const ControllerInput& in) {
   const SlidingState sl = sliding_state(robot_, sliding_, in.body, in.ref);
@@ -51,7 +63,9 @@ SuperTwistingController::SuperTwistingController(const SlidingGains& sliding,
     : sliding_(sliding),
       te_(te),
       robot_(robot),
-      law_{SuperTwisting(gains[0]), SuperTwisting(gains[1])} {}
+      law_{SuperTwisting(gains[0]), SuperTwisting(gains[1])} {
+  validate_sliding_law(sliding_, te_, robot_);
+}
 
 ControllerOutput SuperTwistingController::do_step(const ControllerInput& in) {
   const SlidingState sl = sliding_state(robot_, sliding_, in.body, in.ref);
@@ -63,6 +77,7 @@ ControllerOutput SuperTwistingController::do_step(const ControllerInput& in) {
 Smc1Controller::Smc1Controller(const SlidingGains& sliding, const std::array<Smc1Gains, 2>& gains,
                                double te, const RobotParams& robot)
     : sliding_(sliding), gains_(gains), robot_(robot) {
+  validate_sliding_law(sliding_, te, robot_);
   for (const Smc1Gains& g : gains_) g.validate("controller.smc1", te);
 }
 

@@ -12,11 +12,8 @@ namespace skidpad {
 
 void Smc1Gains::validate(std::string_view key, double te, double K) const {
   auto fail = [&](std::string_view field, std::string_view what) { fail_gain(key, field, what); };
+  require_sigma_decay(key, c);
   std::ostringstream os;
-  if (!(std::isfinite(c) && c > 0.0)) {
-    os << "c > 0 violated: s must decay on sigma = 0 (c = " << c << ")";
-    fail("c", os.str());
-  }
   if (!(std::isfinite(k) && k > K)) {
     os << "k > K violated: the gain must dominate the perturbation |g| <= K (k = " << k
        << ", K = " << K << ")";

@@ -11,11 +11,8 @@ namespace skidpad {
 
 void SuperTwistingGains::validate(std::string_view key) const {
   auto fail = [&](std::string_view field, std::string_view what) { fail_gain(key, field, what); };
+  require_sigma_decay(key, c);
   std::ostringstream os;
-  if (!(std::isfinite(c) && c > 0.0)) {
-    os << "c > 0 violated: s must decay on sigma = 0 (c = " << c << ")";
-    fail("c", os.str());
-  }
   if (!(std::isfinite(L) && L >= 0.0)) {
     os << "L >= 0 violated (L = " << L << ")";
     fail("L", os.str());

@@ -3,7 +3,9 @@
 namespace skidpad {
 
 TwistingController::TwistingController(const ControllerConfig& config, const RobotParams& robot)
-    : config_(config), robot_(robot) {}
+    : config_(config), robot_(robot.validated()) {
+  config_.validate_as("twisting");
+}
 
 ControllerOutput TwistingController::do_step(const ControllerInput& in) {
   ControllerOutput out;

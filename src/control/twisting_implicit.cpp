@@ -1,12 +1,19 @@
 #include "skidpad/control/twisting_implicit.hpp"
 
-#include <cassert>
+#include <cmath>
+#include <stdexcept>
 #include <utility>
+
+#include "skidpad/core/checks.hpp"
 
 namespace skidpad {
 
 double twisting_implicit(const TwistingGains& g, double s, double ds, double h) {
-  assert(h > 0.0 && g.lambda_m > 0.0 && g.lambda_M > g.lambda_m);
+  require_positive("twisting_implicit: h", h);
+  if (!(g.lambda_m > 0.0 && g.lambda_M > g.lambda_m && std::isfinite(g.lambda_M)))
+    throw std::invalid_argument("twisting_implicit: 0 < lambda_m < lambda_M (finite) violated: "
+                                "lambda_m = " + number_text(g.lambda_m) + ", lambda_M = " +
+                                number_text(g.lambda_M));
   const double k1 = 0.5 * (g.lambda_M + g.lambda_m);  // gain on Sgn(s+) [m/s^3]
   const double k2 = 0.5 * (g.lambda_M - g.lambda_m);  // gain on Sgn(ds+) [m/s^3]
 

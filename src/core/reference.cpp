@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skidpad/core/checks.hpp"
 #include "skidpad/core/frames.hpp"
 
 namespace skidpad {
@@ -57,6 +58,14 @@ double acceleration_of_M(const RobotParams& robot, const ReferenceSample& s) {
 ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec, const RobotParams& robot,
                                          double duration, double dt)
     : dt_(dt) {
+  robot.validate();
+  require_positive("reference: dt", dt);
+  require_non_negative("reference: duration", duration);
+  if (duration / dt > max_reference_samples)
+    throw std::invalid_argument("reference: duration / dt = " + number_text(duration / dt) +
+                                " samples, at most " + number_text(max_reference_samples));
+  validate(spec.v_yr, "reference.v_yr");
+  validate(spec.v_thetar, "reference.v_thetar");
   const auto n = static_cast<std::size_t>(std::llround(duration / dt));
   samples_.reserve(n + 1);
   Pose pose{spec.p_WMr0 - robot.d * e_l(spec.theta_r0), spec.theta_r0};

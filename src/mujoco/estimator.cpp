@@ -4,17 +4,34 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "skidpad/core/checks.hpp"
 #include "skidpad/core/frames.hpp"
 
 namespace skidpad {
 namespace {
 
+// "site 'N'", "joint 'left_wheel'", "body 'chassis'": an element for messages.
+std::string element(const mjModel* m, int type, int id) {
+  const char* kind = type == mjOBJ_SITE ? "site" : type == mjOBJ_JOINT ? "joint"
+                   : type == mjOBJ_BODY ? "body" : type == mjOBJ_GEOM ? "geom" : "object";
+  const char* name = id >= 0 ? mj_id2name(m, type, id) : nullptr;
+  return std::string(kind) + " '" + (name ? name : "#" + std::to_string(id)) + "'";
+}
+
+// The sensor `name` of `type` on element (obj_type, obj_id), measured in the world frame.
 int sensor_adr(const mjModel* m, const std::string& file, const char* name, mjtSensor type,
-               const char* type_name) {
+               const char* type_name, int obj_type, int obj_id) {
   const int id = mj_name2id(m, mjOBJ_SENSOR, name);
+  const std::string where = "mujoco.model: " + file + ": ";
   if (id < 0 || m->sensor_type[id] != type)
-    throw std::invalid_argument("mujoco.model: " + file + ": no " + type_name +
-                                " sensor named '" + name + "'");
+    throw std::invalid_argument(where + "no " + type_name + " sensor named '" + name + "'");
+  if (m->sensor_objtype[id] != obj_type || m->sensor_objid[id] != obj_id)
+    throw std::invalid_argument(where + "sensor '" + name + "' must be attached to " +
+                                element(m, obj_type, obj_id) + " (it is on " +
+                                element(m, m->sensor_objtype[id], m->sensor_objid[id]) + ")");
+  if (m->sensor_refid[id] != -1)
+    throw std::invalid_argument(where + "sensor '" + name +
+                                "' must measure in the world frame (remove its reftype)");
   return m->sensor_adr[id];
 }
 
@@ -22,14 +39,17 @@ Eigen::Quaterniond quat(const Eigen::Vector4d& q) { return {q[0], q[1], q[2], q[
 
 }  // namespace
 
-SensorLayout SensorLayout::find(const mjModel* m, const std::string& file) {
+SensorLayout SensorLayout::find(const mjModel* m, const std::string& file,
+                                const SensorMounts& on) {
   SensorLayout s;
-  s.M_pos = sensor_adr(m, file, "M_pos", mjSENS_FRAMEPOS, "framepos");
-  s.M_quat = sensor_adr(m, file, "M_quat", mjSENS_FRAMEQUAT, "framequat");
-  s.N_vel = sensor_adr(m, file, "N_vel", mjSENS_VELOCIMETER, "velocimeter");
-  s.N_gyro = sensor_adr(m, file, "N_gyro", mjSENS_GYRO, "gyro");
-  s.left_omega = sensor_adr(m, file, "left_omega", mjSENS_JOINTVEL, "jointvel");
-  s.right_omega = sensor_adr(m, file, "right_omega", mjSENS_JOINTVEL, "jointvel");
+  s.M_pos = sensor_adr(m, file, "M_pos", mjSENS_FRAMEPOS, "framepos", mjOBJ_SITE, on.site_M);
+  s.M_quat = sensor_adr(m, file, "M_quat", mjSENS_FRAMEQUAT, "framequat", mjOBJ_SITE, on.site_M);
+  s.N_vel = sensor_adr(m, file, "N_vel", mjSENS_VELOCIMETER, "velocimeter", mjOBJ_SITE, on.site_N);
+  s.N_gyro = sensor_adr(m, file, "N_gyro", mjSENS_GYRO, "gyro", mjOBJ_SITE, on.site_N);
+  s.left_omega =
+      sensor_adr(m, file, "left_omega", mjSENS_JOINTVEL, "jointvel", mjOBJ_JOINT, on.left_joint);
+  s.right_omega = sensor_adr(m, file, "right_omega", mjSENS_JOINTVEL, "jointvel", mjOBJ_JOINT,
+                             on.right_joint);
   return s;
 }
 
@@ -46,10 +66,9 @@ SensorReading read_sensors(const SensorLayout& layout, const mjData* d) {
 
 BodyState body_state(const SensorReading& reading, double l, double theta_near) {
   const Eigen::Matrix3d R_WB = quat(reading.q_WM).normalized().toRotationMatrix();
-  const Eigen::Vector3d e_l_W = R_WB.col(1);  // the body's forward axis, world
   BodyState b;
   b.p_WM = reading.p_WM.head<2>();
-  b.theta = theta_near + wrap_angle(std::atan2(-e_l_W.x(), e_l_W.y()) - theta_near);
+  b.theta = heading(R_WB.col(1), theta_near);  // column 1: the body's forward axis, world
   const Eigen::Vector2d v_WN = (R_WB * reading.v_N_B).head<2>();  // [m/s]
   b.v_x = v_WN.dot(e_t(b.theta));
   b.v_y = v_WN.dot(e_l(b.theta));
@@ -60,6 +79,9 @@ BodyState body_state(const SensorReading& reading, double l, double theta_near) 
 Estimator::Estimator(const SensorNoise& noise, double l, const SensorReading& first,
                      const BodyState& initial)
     : noise_(noise), l_(l), rng_(noise.seed) {
+  require_positive("estimator: l", l);
+  for (const double sigma : {noise.position, noise.angle, noise.velocity, noise.gyro, noise.wheel})
+    require_non_negative("estimator: noise standard deviation", sigma);
   const double theta0 = initial.theta;
   state_ = body_state(noisy(first), l_, theta0);
   state_.a_y = initial.a_y;

@@ -4,10 +4,52 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iostream>
+#include <mutex>
 #include <stdexcept>
 #include <string_view>
 
 namespace skidpad {
+namespace {
+
+thread_local WarningCapture* capture = nullptr;  // innermost on this thread
+
+[[noreturn]] void on_mujoco_error(const char* message) {
+  throw MujocoError("MuJoCo error: " + one_line(message));
+}
+
+}  // namespace
+
+void on_mujoco_warning(const char* message) {
+  if (capture)
+    capture->messages_.push_back(one_line(message));
+  else
+    std::cerr << "skidpad: mujoco warning: " << one_line(message) << "\n";
+}
+
+std::string one_line(const std::string& message) {
+  std::string s = message;
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  if (s.rfind("WARNING: ", 0) == 0) s.erase(0, 9);
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = on_mujoco_error;
+    mju_user_warning = on_mujoco_warning;
+  });
+}
+
+WarningCapture::WarningCapture() : outer_(capture) { capture = this; }
+WarningCapture::~WarningCapture() { capture = outer_; }
+
+void WarningCapture::report() {
+  for (const std::string& m : messages_) std::cerr << "skidpad: mujoco warning: " << m << "\n";
+  messages_.clear();
+}
 
 namespace {
 
@@ -56,21 +98,26 @@ std::filesystem::path resolve_model_path(const std::string& model) {
 }
 
 ModelPtr load_model(const std::filesystem::path& file) {
+  install_mujoco_handlers();
   char error[1000] = "";
-  ModelPtr m(mj_loadXML(file.c_str(), nullptr, error, sizeof error));
-  if (!m) {  // MuJoCo's message on one line
-    std::string message(error);
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    while (!message.empty() && message.back() == ' ') message.pop_back();
-    throw std::invalid_argument("mujoco.model: " + file.string() + ": " + message);
+  ModelPtr m;
+  try {
+    m.reset(mj_loadXML(file.c_str(), nullptr, error, sizeof error));
+  } catch (const MujocoError& e) {
+    throw std::invalid_argument("mujoco.model: " + file.string() + ": " + e.what());
   }
+  if (!m) throw std::invalid_argument("mujoco.model: " + file.string() + ": " + one_line(error));
   return m;
 }
 
-DataPtr make_data(const mjModel* m) {
-  DataPtr d(mj_makeData(m));
-  if (!d) throw std::runtime_error("mujoco: cannot allocate mjData");
-  return d;
+DataPtr make_data(const mjModel* m, const std::string& file) {
+  try {
+    DataPtr d(mj_makeData(m));
+    if (!d) throw MujocoError("cannot allocate mjData");
+    return d;
+  } catch (const MujocoError& e) {
+    throw std::invalid_argument("mujoco.model: " + file + ": " + e.what());
+  }
 }
 
 }  // namespace skidpad

@@ -2,33 +2,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include "skidpad/core/checks.hpp"
 
 namespace skidpad {
 namespace {
-
-std::string show(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
-
-[[noreturn]] void fail(const std::string& key, const std::string& problem, double value) {
-  throw std::invalid_argument(key + ": " + problem + " (" + show(value) + ")");
-}
-
-void require_finite(const std::string& key, double value) {
-  if (!std::isfinite(value)) fail(key, "must be finite", value);
-}
-
-void require_positive(const std::string& key, double value) {
-  if (!std::isfinite(value) || value <= 0.0) fail(key, "must be finite and > 0", value);
-}
-
-void require_non_negative(const std::string& key, double value) {
-  if (!std::isfinite(value) || value < 0.0) fail(key, "must be finite and >= 0", value);
-}
 
 // (px, py) - centre in the patch's axes: (along e_t(theta), along e_l(theta)) [m].
 std::pair<double, double> local(const FrictionPatch& p, double px, double py) {
@@ -74,20 +53,20 @@ void MujocoConfig::validate() const {
   require_positive("mujoco.solref[1]", solref[1]);
   for (int i : {0, 1}) {
     const double v = solimp[static_cast<std::size_t>(i)];
-    if (!(v > 0.0 && v < 1.0)) fail("mujoco.solimp[" + std::to_string(i) + "]",
+    if (!(v > 0.0 && v < 1.0)) fail_value("mujoco.solimp[" + std::to_string(i) + "]",
                                     "must be in (0, 1)", v);
   }
-  if (!(solimp[0] <= solimp[1])) fail("mujoco.solimp[1]", "must be >= solimp[0]", solimp[1]);
+  if (!(solimp[0] <= solimp[1])) fail_value("mujoco.solimp[1]", "must be >= solimp[0]", solimp[1]);
   require_non_negative("mujoco.solimp[2]", solimp[2]);
-  if (!(solimp[3] > 0.0 && solimp[3] < 1.0)) fail("mujoco.solimp[3]", "must be in (0, 1)",
+  if (!(solimp[3] > 0.0 && solimp[3] < 1.0)) fail_value("mujoco.solimp[3]", "must be in (0, 1)",
                                                   solimp[3]);
   if (!(solimp[4] >= 1.0) || !std::isfinite(solimp[4]))
-    fail("mujoco.solimp[4]", "must be finite and >= 1", solimp[4]);
+    fail_value("mujoco.solimp[4]", "must be finite and >= 1", solimp[4]);
   if (!(impratio >= 1.0) || !std::isfinite(impratio))
-    fail("mujoco.impratio", "must be finite and >= 1", impratio);
-  if (noslip_iterations < 0) fail("mujoco.noslip_iterations", "must be >= 0", noslip_iterations);
+    fail_value("mujoco.impratio", "must be finite and >= 1", impratio);
+  require_in("mujoco.noslip_iterations", noslip_iterations, 0, max_noslip_iterations);
   if (!(slope >= 0.0 && slope <= std::numbers::pi / 3.0))
-    fail("mujoco.slope", "must be in [0, pi/3] rad", slope);
+    fail_value("mujoco.slope", "must be in [0, pi/3] rad", slope);
   require_finite("mujoco.slope_direction", slope_direction);
   for (std::size_t i = 0; i < patches.size(); ++i)
     patches[i].validate("mujoco.patches[" + std::to_string(i) + "]");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "skidpad/core/checks.hpp"
 #include "skidpad/core/frames.hpp"
 
 namespace skidpad {
@@ -17,7 +18,14 @@ PaperPlant::PaperPlant(const RobotParams& robot, const BodyState& initial, doubl
       v_y_(initial.v_y),
       v_theta_(initial.v_theta),
       a_y_(initial.a_y),
-      a_theta_(initial.a_theta) {}
+      a_theta_(initial.a_theta) {
+  robot_.validate();
+  require_positive("paper plant: step", step_);
+  require_positive("paper plant: servo_bandwidth", servo_bandwidth_);
+  for (const double x : {initial.p_WM.x(), initial.p_WM.y(), initial.theta, initial.v_x,
+                         initial.v_y, initial.v_theta, initial.a_y, initial.a_theta})
+    require_finite("paper plant: initial state", x);
+}
 
 BodyState PaperPlant::state() const {
   BodyState s;
@@ -47,6 +55,10 @@ void PaperPlant::substep(const Eigen::Vector2d& w, double h) {
 }
 
 void PaperPlant::advance(const Command& command, double duration) {
+  if (!divides(step_, duration) || duration / step_ > 1e12)
+    throw std::invalid_argument("paper plant: advance by " + number_text(duration) +
+                                " s is not a whole number of steps (" + number_text(step_) +
+                                " s)");
   const auto n = std::llround(duration / step_);
   const double wn = servo_bandwidth_;
   for (long long k = 0; k < n; ++k) {

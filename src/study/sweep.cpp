@@ -66,16 +66,15 @@ std::string group_title(const Plan& p, std::size_t group) {
   return t;
 }
 
-void require_positive(const char* option, double x) {
-  if (!std::isfinite(x) || x <= 0.0)
-    throw InputError(std::string(option) + ": must be finite and > 0 (" + number_text(x) + ")");
-}
-
 Plan make_plan(const SweepOptions& o) {
   Plan p;
   const std::vector<double> mu = parse_friction_list(o.mu);
-  require_positive("--tol", o.tol);
-  require_positive("--mu-precision", o.mu_precision);
+  try {
+    require_positive("--tol", o.tol);
+    require_positive("--mu-precision", o.mu_precision);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
   p.tol = o.tol;
   p.mu_precision = o.mu_precision;
   std::set<std::string> set_keys;

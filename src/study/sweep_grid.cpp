@@ -63,6 +63,9 @@ std::vector<std::string> parse_range(const std::vector<std::string>& parts,
     throw InputError(bad + "count must be a whole number of points");
   if (count < 2)
     throw InputError(bad + "count must be >= 2 (" + parts[2] + "); give a single value as a list");
+  if (count > max_list_values)
+    throw InputError(bad + "count must be <= " + std::to_string(max_list_values) + " (" +
+                     parts[2] + ")");
   if (!(*start < *stop))
     throw InputError(bad + "start must be below stop (" + parts[0] + " >= " + parts[1] + ")");
   std::vector<std::string> values;
@@ -77,12 +80,6 @@ std::vector<std::string> parse_range(const std::vector<std::string>& parts,
 
 }  // namespace
 
-std::string number_text(double x) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, res.ptr);
-}
-
 std::vector<std::string> parse_value_list(const std::string& spec, const std::string& what) {
   const std::string bad = what + " " + spec + ": ";
   if (spec.empty()) throw InputError(what + ": no values");
@@ -93,6 +90,8 @@ std::vector<std::string> parse_value_list(const std::string& spec, const std::st
   }
   // Numbers are written in shortest form, so equal values are equal text.
   std::vector<std::string> values = split_items(spec, bad);
+  if (values.size() > max_list_values)
+    throw InputError(bad + "more than " + std::to_string(max_list_values) + " values");
   std::set<std::string> seen;
   for (std::string& v : values) {
     if (v.empty()) throw InputError(bad + "empty item in the list");
@@ -171,7 +170,12 @@ std::optional<Shard> shard_from_slurm(const char* id, const char* min, const cha
 
 SweepGrid::SweepGrid(std::vector<double> mu, std::vector<SweepAxis> axes)
     : mu_(std::move(mu)), axes_(std::move(axes)) {
-  for (const SweepAxis& a : axes_) groups_ *= a.values.size();
+  for (const SweepAxis& a : axes_) {
+    groups_ *= a.values.size();
+    if (static_cast<double>(groups_) * static_cast<double>(mu_.size()) > max_grid_points)
+      throw InputError("sweep: the grid has more than " + number_text(max_grid_points) +
+                       " points (--mu, --controller and --vary multiply)");
+  }
 }
 
 std::vector<std::string> SweepGrid::values(std::size_t group) const {

@@ -16,9 +16,15 @@ namespace skidpad {
 
 enum class PlantKind { paper, mujoco };
 
+// Limits of a run (README "Limits"): the log holds one row per controller period, so a run
+// has at most max_periods of them; steps below min_step overflow the step counters.
+inline constexpr double max_duration = 86400.0;  // one simulated day [s]
+inline constexpr double max_periods = 4e6;       // duration / controller.te [-]
+inline constexpr double min_step = 1e-7;         // simulation.step and mujoco.timestep [s]
+
 struct SimulationConfig {
-  double duration = 20.0;     // simulated time [s]
-  double step = 1e-4;         // paper plant's internal step [s]; must divide te
+  double duration = 20.0;     // simulated time [s], at most max_duration
+  double step = 1e-4;         // paper plant's internal step [s], >= min_step; divides te
   PlantKind plant = PlantKind::paper;
 };
 

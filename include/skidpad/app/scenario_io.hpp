@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skidpad/app/scenario.hpp"
@@ -19,6 +20,11 @@ struct InputError : std::runtime_error {
 // is a string), checks every key is known and every value has the right type, validates.
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
+
+// The same from the text of a scenario file; `file` names it in messages, and relative
+// paths in it (mujoco.model, reference.csv) are from its directory.
+Scenario parse_scenario(std::string_view toml_text, const std::filesystem::path& file,
+                        const std::vector<std::string>& overrides = {});
 
 // Every key a scenario accepts ("controller.te", ...), sorted.
 std::vector<std::string> scenario_keys();

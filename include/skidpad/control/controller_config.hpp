@@ -27,9 +27,13 @@ enum class SdotSource {
 inline constexpr std::array<const char*, 6> controller_types = {
     "twisting", "twisting-implicit", "qc3", "super-twisting", "smc1", "kanayama"};
 
+// Limits of controller.te [s]: below min_te counters and logs overflow, above max_te the
+// sampled laws make no sense for these robots.
+inline constexpr double min_te = 1e-6, max_te = 1.0;
+
 struct ControllerConfig {
   std::string type = "twisting";  // one of controller_types
-  double te = 0.01;               // sampling period [s]
+  double te = 0.01;               // sampling period [s], in [min_te, max_te]
   SlidingGains sliding;           // lambda1, lambda2, lambda3 of (7), (8)
   TwistingGains twisting1{1.0, 16.0};  // lambda_m1, lambda_M1
   TwistingGains twisting2{1.0, 17.0};  // lambda_m2, lambda_M2
@@ -46,6 +50,8 @@ struct ControllerConfig {
   // Throws std::invalid_argument("controller.<key>: ...") for an unknown type, or a bad
   // gain or violated inequality of the chosen type.
   void validate() const;
+  // The same checks for the gains of `law` (a controller_types entry), whatever type says.
+  void validate_as(const std::string& law) const;
 };
 
 std::unique_ptr<Controller> make_controller(const ControllerConfig& config,

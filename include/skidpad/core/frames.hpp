@@ -20,4 +20,10 @@ inline double wrap_angle(double a) {
   return w;
 }
 
+// Heading of a body whose forward axis e_l is forward_W (world frame), unwrapped to lie
+// within pi of theta_near [rad].
+inline double heading(const Eigen::Vector3d& forward_W, double theta_near) {
+  return theta_near + wrap_angle(std::atan2(-forward_W.x(), forward_W.y()) - theta_near);
+}
+
 }  // namespace skidpad

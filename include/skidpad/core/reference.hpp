@@ -28,9 +28,14 @@ struct ReferenceSpec {
   double v_xr0 = 0.0;                       // initial lateral velocity of N_r [m/s]
 };
 
+// The most grid points a trajectory holds (each about 100 bytes).
+inline constexpr double max_reference_samples = 1e8;
+
 class ReferenceTrajectory {
  public:
   // Integrates over [0, duration] with step dt: pose with RK4, v_xr exactly per step (6).
+  // Throws std::invalid_argument for a bad robot or profile, dt <= 0, duration < 0, or more
+  // than max_reference_samples grid points.
   ReferenceTrajectory(const ReferenceSpec& spec, const RobotParams& robot, double duration,
                       double dt);
 

@@ -14,6 +14,11 @@ struct RobotParams {
 
   // Throws std::invalid_argument naming the first non-finite or non-positive field.
   void validate() const;
+  // *this once validate() passed: for the initialiser lists of the types that keep a robot.
+  const RobotParams& validated() const {
+    validate();
+    return *this;
+  }
 };
 
 }  // namespace skidpad

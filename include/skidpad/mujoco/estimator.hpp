@@ -29,11 +29,19 @@ struct SensorReading {
   Eigen::Vector2d omega = Eigen::Vector2d::Zero();  // jointvel (left, right) [rad/s]
 };
 
-// Where each sensor's data sits in mjData::sensordata, found by name. Throws
-// std::invalid_argument("mujoco.model: <file>: no <type> sensor named '<name>'").
+// The elements the sensors must be attached to (ids).
+struct SensorMounts {
+  int site_M = -1, site_N = -1, left_joint = -1, right_joint = -1;
+};
+
+// Where each sensor's data sits in mjData::sensordata, found by name and checked for type
+// and attachment: M_pos (framepos) and M_quat (framequat) of site M in the world frame,
+// N_vel (velocimeter) and N_gyro (gyro) at site N, left_omega and right_omega (jointvel) of
+// the wheel joints. Throws std::invalid_argument("mujoco.model: <file>: no <type> sensor
+// named '<name>'") or "...: sensor '<name>' must be attached to <what> (it is on <what>)".
 struct SensorLayout {
   int M_pos = -1, M_quat = -1, N_vel = -1, N_gyro = -1, left_omega = -1, right_omega = -1;
-  static SensorLayout find(const mjModel* m, const std::string& file);
+  static SensorLayout find(const mjModel* m, const std::string& file, const SensorMounts& on);
 };
 
 SensorReading read_sensors(const SensorLayout& layout, const mjData* d);

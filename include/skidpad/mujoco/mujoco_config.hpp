@@ -45,6 +45,8 @@ struct SensorNoise {
   std::uint64_t seed = 1;  // of the noise generator
 };
 
+inline constexpr int max_noslip_iterations = 1000;  // MuJoCo's default is 0, typical 0-10
+
 struct MujocoConfig {
   std::string model = "models/unicycle.xml";  // MJCF file; relative: to the working
                                               // directory, else to the source tree
@@ -58,7 +60,7 @@ struct MujocoConfig {
                                                                  // midpoint, power [-]
   ConeType cone = ConeType::elliptic;
   double impratio = 10.0;       // friction-to-normal impedance ratio [-], >= 1
-  int noslip_iterations = 0;    // noslip solver iterations [-], >= 0
+  int noslip_iterations = 0;    // noslip solver iterations [-], in [0, max_noslip_iterations]
   // Ground slope: gravity is tilted, the floor stays the world's z = 0 plane, so the
   // robot's planar kinematics are unchanged and only the load shifts.
   double slope = 0.0;           // inclination of the ground [rad], in [0, pi/3]

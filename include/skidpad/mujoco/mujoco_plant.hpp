@@ -23,6 +23,7 @@
 #include "skidpad/core/robot.hpp"
 #include "skidpad/mujoco/estimator.hpp"
 #include "skidpad/mujoco/model_io.hpp"
+#include "skidpad/mujoco/model_setup.hpp"
 #include "skidpad/mujoco/mujoco_config.hpp"
 #include "skidpad/plant/plant.hpp"
 
@@ -34,7 +35,8 @@ class MujocoPlant final : public Plant {
   // v_x, v_y, v_theta; a_y, a_theta start a_c) on the ground at its rest height, wheels
   // rolling at v_y, v_theta. te: controller period [s], a multiple of config.timestep.
   // Throws std::invalid_argument("<section>.<key>: ...") for bad configuration, a model
-  // that cannot load or lacks a named element, or a geometry that disagrees with `robot`.
+  // that cannot load or lacks a named element, a geometry that disagrees with `robot`, or a
+  // MuJoCo error or run-ending warning while the robot settles at rest.
   MujocoPlant(const MujocoConfig& config, const RobotParams& robot, const BodyState& initial,
               double te);
 
@@ -42,7 +44,8 @@ class MujocoPlant final : public Plant {
   BodyState measure() const override { return estimator_.state(); }
   // From qpos, qvel; a_y, a_theta from qacc of the last physics step.
   BodyState truth() const override;
-  // Throws std::runtime_error if MuJoCo reports a bad qpos, qvel or qacc (divergence).
+  // Throws PlantDiverged on a MuJoCo error or a warning after which the simulation is wrong
+  // (bad qpos, qvel or qacc; contact or constraint buffer full; singular inertia).
   void advance(const Command& command, double duration) override;
 
   // Per sample, from the true state: slip_lat_mps (v_x of N); per wheel slip_long_*_mps
@@ -71,9 +74,11 @@ class MujocoPlant final : public Plant {
   // Called once from the constructor's initialiser list, before the estimator exists:
   // finds the elements, configures the model, places the robot; returns the estimator.
   Estimator start(const RobotParams& robot, const BodyState& initial, double te);
-  void find_elements();
-  void configure(const RobotParams& robot);
+  void configure(const RobotParams& robot);  // the steps of model_setup.hpp, in order
   void place(const BodyState& initial);
+  // What MuJoCo said if a warning that ends a run was raised since the last call ("" if
+  // none); the other warnings are reported on stderr.
+  std::string new_fatal_warning(WarningCapture& warnings);
   void apply_friction_map();
   Eigen::Vector2d torques_for(const Command& command, const SensorReading& reading, double dt);
   // Adds each wheel's contact force (world frame [N]) of the last mj_step2 to sum[side].
@@ -85,11 +90,7 @@ class MujocoPlant final : public Plant {
   std::string file_;          // resolved MJCF path
   ModelPtr m_;
   DataPtr d_;
-  // Model element ids.
-  int chassis_ = -1, site_N_ = -1, site_M_ = -1;
-  int wheel_body_[2] = {-1, -1}, wheel_geom_[2] = {-1, -1}, wheel_dof_[2] = {-1, -1};
-  int actuator_[2] = {-1, -1}, caster_geom_ = -1;
-  SensorLayout sensors_;
+  RobotElements el_;  // model element ids
   DriveParams drive_;
   // State beyond MuJoCo's.
   long long steps_ = 0;
@@ -98,7 +99,7 @@ class MujocoPlant final : public Plant {
   Eigen::Vector2d mu_ = Eigen::Vector2d::Zero();           // friction at the wheels [-]
   // Mean ground force on each wheel over the last advance, world [N].
   Eigen::Vector3d contact_force_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  int bad_state_warnings_ = 0;
+  int fatal_warning_count_ = 0;  // of MuJoCo's warnings that end a run, so far
   double theta_truth_ = 0.0;  // last true heading, to unwrap the next [rad]
   Estimator estimator_;
   std::function<void(const mjModel*, const mjData*)> observer_;

@@ -7,12 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "skidpad/core/checks.hpp"  // number_text
+
 namespace skidpad {
 
-// A number in shortest round-trip form ("0.1", "30", "0.06083333333333333").
-std::string number_text(double x);
+// Limits of a sweep: values in one list, and points of the whole grid (one run each).
+inline constexpr std::size_t max_list_values = 10'000;
+inline constexpr double max_grid_points = 1e6;
 
-// A list of values, each a TOML literal as `--set` takes it: "start:stop:count" (count >= 2
+// A list of values, each a TOML literal as `--set` takes it: "start:stop:count" (2 <= count <=
+// max_list_values
 // numbers from start to stop, both included, start < stop) or a comma list "a,b,c" of
 // distinct items, where commas inside [], {} or quotes belong to the item (so arrays and
 // tables such as mujoco.patches can be listed). Numbers come back in shortest round-trip
