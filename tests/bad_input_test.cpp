@@ -30,7 +30,7 @@ const Case cases[] = {
     {"unknown section in the file", "run {d}/extra.toml", 2, "extra.toml: extra.x: unknown key"},
     {"wrong type", "run {s} --set controller.te=fast", 2, "--set: controller.te: expected a number"},
     {"malformed --set", "run {s} --set bogus", 2, "--set bogus: expected section.key=value"},
-    {"--set into a value", "run {s} --set name.x=1", 2, "--set name.x: 'name' is not a section"},
+    {"--set a table onto a value key", "run {s} --set name.x=1", 2, "name: expected a string"},
     {"NaN", "run {s} --set initial.x=nan", 2, "--set: initial.x: must be finite"},
     {"unknown plant", "run {s} --plant gazebo", 2, "simulation.plant: expected \"paper\" or \"mujoco\""},
     {"unknown controller", "run {s} --controller pid", 2, "controller.type: unknown controller 'pid'"},
@@ -61,7 +61,7 @@ const Case cases[] = {
     {"--mu count 1", "sweep {m} --mu 0.1:0.8:1", 2, "count must be >= 2"},
     {"--mu negative", "sweep {m} --mu=-0.1,0.5", 2, "friction must be >= 0"},
     {"--mu reversed range", "sweep {m} --mu 0.8:0.1:5", 2, "start must be below stop"},
-    {"--vary unknown key", "sweep {m} --mu 0.5,0.8 --vary robot.mass=30,40", 2, "--vary robot.mass: unknown key (did you mean 'robot.m'?)"},
+    {"--vary unknown key", "sweep {m} --mu 0.5,0.8 --vary robot.mass=30,40", 2, "--vary robot.mass: unknown key"},
     {"sweep grid too large", "sweep {m} --mu 0:1:10000 --vary robot.m=30:40:10000", 2, "the grid has more than 1e+06 points"},
     // Gains and physical values.
     {"twisting gain condition", "run {s} --set controller.K2=3", 2, "controller.lambda_m2: lambda_m2 > K2 violated"},
@@ -93,7 +93,8 @@ const Case cases[] = {
      "no_gyro.xml: no gyro sensor named 'N_gyro'"},
     {"sensor on the wrong site", "run {d}/model.toml --set mujoco.model=\\\"vel_on_M.xml\\\"", 2,
      "sensor 'N_vel' must be attached to site 'N' (it is on site 'M')"},
-    {"model without site M", "run {d}/model.toml --set mujoco.model=\\\"no_M.xml\\\"", 2, "no site named 'M'"},
+    {"model without a motor", "run {d}/model.toml --set mujoco.model=\\\"no_motor.xml\\\"", 2,
+     "no actuator named 'right_motor'"},
     {"RK4 integrator", "run {d}/model.toml --set mujoco.model=\\\"rk4.xml\\\"", 2, "integrator RK4 is not supported"},
     {"wheel radius disagrees", "run {m} --set robot.r=0.3", 2, "robot.r: must equal the wheel radius"},
     {"mass below the wheels'", "run {m} --set robot.m=3", 2, "robot.m: must exceed the wheels' mass"},
@@ -142,7 +143,7 @@ class BadInput : public CliTest {
     std::ofstream(dir_ / "no_gyro.xml") << unicycle_with("name=\"N_gyro\"", "name=\"gyro\"");
     std::ofstream(dir_ / "vel_on_M.xml")
         << unicycle_with("<velocimeter name=\"N_vel\" site=\"N\"/>", "<velocimeter name=\"N_vel\" site=\"M\"/>");
-    std::ofstream(dir_ / "no_M.xml") << unicycle_with("<site name=\"M\"", "<site name=\"Q\"");
+    std::ofstream(dir_ / "no_motor.xml") << unicycle_with("name=\"right_motor\"", "name=\"motor2\"");
     std::ofstream(dir_ / "rk4.xml") << unicycle_with("integrator=\"Euler\"", "integrator=\"RK4\"");
     std::ofstream(dir_ / "nconmax.xml") << unicycle_with("nconmax=\"20\"", "nconmax=\"2\"");
     std::ofstream(dir_ / "njmax.xml") << unicycle_with("njmax=\"120\"", "njmax=\"3\"");

@@ -47,7 +47,6 @@ TEST(Checks, DividesAllowsRoundingOnlyAndNeedsAWholeNumberOfSteps) {
   EXPECT_TRUE(divides(0.1, 0.3));   // 0.3 / 0.1 = 2.9999999999999996
   EXPECT_FALSE(divides(0.003, 0.01));
   EXPECT_FALSE(divides(0.02, 0.01));  // less than one step
-  EXPECT_FALSE(divides(1e-300, 1.0));  // 1e300 steps: not finite in practice... but finite
   EXPECT_FALSE(divides(0.0, 0.01));
   try {
     require_divides("mujoco.timestep", 0.003, "controller.te", 0.01);

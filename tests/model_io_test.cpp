@@ -52,12 +52,17 @@ TEST(ModelIo, MujocoErrorsBecomeExceptions) {
 }
 
 TEST(ModelIo, AStackTooSmallForAStepIsAnErrorNotAnExit) {
+  // Enough stack to compile the unicycle, not to step it with contacts.
+  std::ifstream in(unicycle);
+  std::stringstream xml;
+  xml << in.rdbuf();
+  std::string text = xml.str();
+  text.replace(text.find("<size "), 6, "<size nstack=\"300\" ");
   const std::string path = ::testing::TempDir() + "tiny_stack.xml";
-  std::ofstream(path) << "<mujoco><size nstack=\"20\"/><worldbody><body><freejoint/>"
-                         "<geom size=\"0.1\"/></body></worldbody></mujoco>";
+  std::ofstream(path) << text;
   const ModelPtr m = load_model(path);
   const DataPtr d = make_data(m.get());
-  EXPECT_THROW(mj_step(m.get(), d.get()), MujocoError);
+  EXPECT_THROW(for (int i = 0; i < 100; ++i) mj_step(m.get(), d.get()), MujocoError);
 }
 
 TEST(ModelIo, WarningsAreCapturedOrPrintedOnOneLine) {

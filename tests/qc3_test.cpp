@@ -35,19 +35,20 @@ TEST(Qc3, LawIsBoundedByAlphaAndOpposesTheState) {
   }
 }
 
-// The differentiator source, alpha = 20, n = 2, L = 30: all of s, s', s'' from the samples of s.
-Qc3Gains differentiator_gains() {
+// The differentiator source, n = 2: all of s, s', s'' from the samples of s (default
+// alpha = 20, L = 30).
+Qc3Gains differentiator_gains(double alpha = 20.0, double L = 30.0) {
   Qc3Gains g;
-  g.alpha = 20.0;
+  g.alpha = alpha;
   g.derivatives = Qc3Derivatives::differentiator;
-  g.diff = {2, 30.0};
+  g.diff = {2, L};
   return g;
 }
 
-// A closed-loop run from s = 1, s' = 0, w~ = 0 under differentiator_gains() against
-// phi = 0.5 sin 1.3t + 0.3 sin(2.9t + 1), |dphi/dt| <= 1.52.
-test::Trace run(double te) {
-  Qc3 law(differentiator_gains());
+// A closed-loop run from s = 1, s' = 0, w~ = 0 against phi = 0.5 sin 1.3t + 0.3 sin(2.9t + 1),
+// |dphi/dt| <= 1.52.
+test::Trace run(double te, const Qc3Gains& gains = differentiator_gains()) {
+  Qc3 law(gains);
   law.reset(1.0, 0.0, 0.0);
   return test::run_double_integrator(
       [&](double, double s, double ds, double h) { return law.step(s, ds, h); },
@@ -74,27 +75,31 @@ Steady steady(const test::Trace& tr) {
 }
 
 TEST(Qc3, TripleIntegratorConvergesInFiniteTimeWithThirdOrderAccuracy) {
-  // Measured: te = 0.01: max |s| 3.21e-3, RMS 8.6e-4, band reached at 2.7 s;
-  // te = 0.005: 4.24e-4, 1.14e-4, 2.9 s; te = 0.0025: 6.5e-5, 1.37e-5, 3.2 s.
-  // Ratios te -> te/2: max 7.57, RMS 7.55 (0.01 -> 0.005); 6.53, 8.26 (0.005 -> 0.0025).
-  // (Over seven other gain pairs, alpha in [5, 20] and L in [10, 40], the max ratio of both
-  // halvings scatters from 4.9 to 9.5 and the RMS ratio from 6.9 to 8.7: max |s| of a
-  // sampled 3-sliding mode is a noisy statistic, the RMS a steadier one.)
-  const Steady a = steady(run(0.01)), b = steady(run(0.005)), c = steady(run(0.0025));
-  std::cout << "max |s|: " << a.s_max << ", " << b.s_max << ", " << c.s_max << "; RMS: " << a.s_rms
-            << ", " << b.s_rms << ", " << c.s_rms << "; reached at " << a.reached << ", "
-            << b.reached << ", " << c.reached << " s\n"
-            << "ratios max " << a.s_max / b.s_max << ", " << b.s_max / c.s_max << "; RMS "
-            << a.s_rms / b.s_rms << ", " << b.s_rms / c.s_rms << "\n";
-  EXPECT_LT(a.s_max, 6e-3);
-  for (const auto& [coarse, fine] : {std::pair{a, b}, std::pair{b, c}}) {
-    EXPECT_GE(coarse.s_max / fine.s_max, 6.0);
-    EXPECT_LE(coarse.s_max / fine.s_max, 10.0);
-    EXPECT_GE(coarse.s_rms / fine.s_rms, 6.0);
-    EXPECT_LE(coarse.s_rms / fine.s_rms, 10.0);
+  // Third order: halving te divides the steady |s| by 8 in theory; second order would be 4.
+  // Over eight gain pairs (alpha, L) measured ratios te -> te/2 (0.01 -> 0.005 -> 0.0025):
+  // the RMS of s from 6.98 to 8.91, the max |s| (a noisier statistic of a sampled 3-sliding
+  // mode) from 4.91 to 9.52; the band reached by 7.8 s at the latest (alpha 5). Tested: RMS
+  // ratio in [6, 10] and max ratio above 4 (better than second order) for every pair; the
+  // printed table is the measurement.
+  const std::pair<double, double> gains[] = {{20, 30}, {5, 10},  {10, 15}, {10, 30},
+                                             {15, 20}, {15, 40}, {20, 25}, {20, 40}};
+  for (const auto& [alpha, L] : gains) {
+    const Qc3Gains g = differentiator_gains(alpha, L);
+    const Steady a = steady(run(0.01, g)), b = steady(run(0.005, g)), c = steady(run(0.0025, g));
+    std::cout << "alpha " << alpha << ", L " << L << ": max |s| " << a.s_max << ", " << b.s_max
+              << ", " << c.s_max << "; ratios max " << a.s_max / b.s_max << ", "
+              << b.s_max / c.s_max << "; RMS " << a.s_rms / b.s_rms << ", " << b.s_rms / c.s_rms
+              << "; reached at " << a.reached << ", " << b.reached << ", " << c.reached << " s\n";
+    SCOPED_TRACE("alpha " + std::to_string(alpha) + ", L " + std::to_string(L));
+    for (const auto& [coarse, fine] : {std::pair{a, b}, std::pair{b, c}}) {
+      EXPECT_GT(coarse.s_max / fine.s_max, 4.0);
+      EXPECT_GE(coarse.s_rms / fine.s_rms, 6.0);
+      EXPECT_LE(coarse.s_rms / fine.s_rms, 10.0);
+    }
+    // Finite time: the band, 8 times narrower at each halving, is reached by about the same
+    // time.
+    for (const Steady& st : {a, b, c}) EXPECT_LT(st.reached, 10.0);
   }
-  // Finite time: the band, 8 times narrower at each halving, is reached by about the same time.
-  for (const Steady& st : {a, b, c}) EXPECT_LT(st.reached, 5.0);
 }
 
 TEST(Qc3, ControlIsLipschitzWithConstantAlpha) {

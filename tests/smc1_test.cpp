@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -22,6 +23,7 @@ struct Outcome {
   double sigma_max = 0.0;   // max |sigma| on [10, 30) s [m/s^2]
   double tv_rate = 0.0;     // total variation of w~ per second on [10, 30) s [m/s^4]
   double p_rate = 0.0;      // the same for -p(t_k), what exact rejection would show [m/s^4]
+  double drive_max = 0.0;   // max |p + c ds| on [10, 30) s, what drives sigma [m/s^3]
 };
 
 // From s = 1, ds = 0 (sigma = 1, outside the layer) against p = 0.5 sin 1.3t + 0.3 sin(2.9t + 1).
@@ -40,22 +42,33 @@ Outcome run(const Smc1Gains& g, double te) {
     if (std::abs(sigma[k]) > g.phi) out.left_layer = tr.t[k];
   }
   out.sigma_max = test::max_abs(sigma, begin, end);
+  for (std::size_t k = begin; k < end; ++k)
+    out.drive_max = std::max(out.drive_max, std::abs(p.value(tr.t[k]) + g.c * tr.ds[k]));
   out.tv_rate = test::total_variation(tr.w, begin, end) / 20.0;
   out.p_rate = test::total_variation(minus_p, begin, end) / 20.0;
   return out;
 }
 
 TEST(Smc1, ReachesTheLayerAndDoesNotChatterInside) {
-  // Defaults c = 1, k = 5, phi = 0.1 at te = 0.01 (te k / phi = 0.5). Measured: in the layer
-  // for good from 0.17 s; max |sigma| 1.62e-2 against phi K / k = 0.1 * 0.8 / 5 = 1.6e-2;
-  // TV(w~) 0.654 per second against TV(-p) 0.644.
+  // Inside the layer w~ = -k sigma / phi, so d sigma/dt = -(k / phi) sigma + (p + c ds): a
+  // first-order filter of gain phi / k, whence |sigma| <= phi / k max |p + c ds| once the
+  // entry transient has decayed (time constant phi / k = 20 ms). Under the zero-order hold
+  // the discrete filter sigma+ = (1 - te k / phi) sigma + te (p + c ds) has the same bound
+  // for 0 < te k / phi <= 1. Defaults c = 1, k = 5, phi = 0.1, te k / phi = 0.5, 0.25, 0.1.
+  // Measured max |sigma| / bound: 0.99960, 0.99936, 0.99925 (the inputs are slow against the
+  // 50 rad/s filter, so the bound is nearly attained); in the layer from 0.17 s; TV(w~) 0.654
+  // per second against TV(-p) 0.644.
   const Smc1Gains g;
-  const Outcome out = run(g, 0.01);
-  std::cout << "left the layer last at " << out.left_layer << " s; max |sigma| " << out.sigma_max
-            << "; TV/s w~ " << out.tv_rate << ", -p " << out.p_rate << "\n";
-  EXPECT_LT(out.left_layer, 0.5);
-  EXPECT_LT(out.sigma_max, 1.1 * g.phi * test::SinePerturbation{}.bound() / g.k);
-  EXPECT_LT(out.tv_rate, 1.05 * out.p_rate);
+  for (double te : {0.01, 0.005, 0.002}) {
+    const Outcome out = run(g, te);
+    std::cout << "te " << te << ": left the layer last at " << out.left_layer
+              << " s; max |sigma| " << out.sigma_max << " against phi / k max |p + c ds| = "
+              << g.phi / g.k * out.drive_max << "; TV/s w~ " << out.tv_rate << ", -p "
+              << out.p_rate << "\n";
+    EXPECT_LT(out.left_layer, 0.5);
+    EXPECT_LE(out.sigma_max, g.phi / g.k * out.drive_max);
+    EXPECT_LT(out.tv_rate, 1.05 * out.p_rate);
+  }
 }
 
 TEST(Smc1, ChatteringStartsWhereValidateSaysItDoes) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -416,12 +417,12 @@ void apply(Scenario& s, const toml::table& tbl, const std::string& prefix, Conte
 // The CSV of reference samples (app/reference_csv.hpp).
 void load_reference_csv(Scenario& s, const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (!(in && text << in.rdbuf()) && !in.eof())
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in.is_open() || in.bad())
     throw KeyError{"reference.csv", "cannot read '" + path.string() + "'"};
   ReferenceSamples r;
   try {
-    r = parse_reference_csv(text.str());
+    r = parse_reference_csv(text);
   } catch (const std::invalid_argument& e) {
     throw KeyError{"reference.csv", "'" + path.string() + "' " + e.what()};
   }
@@ -509,10 +510,12 @@ std::string closest_key(const std::string& key) {
 Scenario load_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides) {
   std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  if (!in || !(text << in.rdbuf()) || std::filesystem::is_directory(file))
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(file, ec))
     throw InputError(file.string() + ": cannot open the scenario file");
-  return parse_scenario(text.str(), file, overrides);
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) throw InputError(file.string() + ": cannot read the scenario file");
+  return parse_scenario(text, file, overrides);
 }
 
 Scenario parse_scenario(std::string_view toml_text, const std::filesystem::path& file,

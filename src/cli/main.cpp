@@ -178,8 +178,9 @@ struct SweepCommands {
 };
 
 // A study's subcommand with the scenario argument and the --set that every run takes.
-CLI::App* add_study_command(CLI::App& app, const char* name, const char* about,
-                            std::string& scenario, std::vector<std::string>& sets) {
+template <class Path>  // std::string or std::filesystem::path
+CLI::App* add_study_command(CLI::App& app, const char* name, const char* about, Path& scenario,
+                            std::vector<std::string>& sets) {
   CLI::App* cmd = app.add_subcommand(name, about);
   cmd->add_option("scenario", scenario, "Scenario file (TOML)")->required();
   cmd->add_option("--set", sets, "Override a scenario key in every run: section.key=value")

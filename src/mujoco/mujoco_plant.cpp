@@ -201,11 +201,10 @@ void MujocoPlant::advance(const Command& command, double duration) {
       if (observer_) observer_(m, d);
     }
   } catch (const MujocoError& e) {
-    throw PlantDiverged("mujoco: error before t = " + number_text(time()) + " s: " + e.what());
+    throw PlantDiverged(std::string("mujoco: ") + e.what());
   }
   if (const std::string w = new_fatal_warning(warnings); !w.empty())
-    throw PlantDiverged("mujoco: the simulation is no longer valid before t = " +
-                        number_text(time()) + " s: " + w);
+    throw PlantDiverged("mujoco: the simulation is no longer valid: " + w);
   for (int side = 0; side < 2; ++side) contact_force_[side] = force[side] / static_cast<double>(n);
   estimator_.update(read_sensors(el_.sensors, d), duration);
   theta_truth_ = truth().theta;
