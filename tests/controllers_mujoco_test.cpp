@@ -109,47 +109,35 @@ TEST(ControllersMujoco, ImplicitTwistingKeepsItsAccuracyAtLargeSamplingPeriods) 
 }
 
 // Test 4: the tight circle (radius 2 m at 2 m/s, mu_req 0.20 on all the weight; the caster
-// carries 31 % of it), 12 s, errors after 8 s. Measured RMS position error over the run [mm]
-// at mu = 0.8 / 0.34 / 0.33:
-//   kanayama            15.5 / 20.6 / 185 (lost: 291 after settling; peak slip 0.02, 0.06,
-//                       0.44 m/s)
-//   twisting            0.443 / 0.420 / 0.399
-//   twisting-implicit   0.521 / 0.513 / 0.512
-//   qc3                 0.536 / 0.714 / 0.576
-// Kanayama's law lags the reference while it speeds up (5.7 cm at most, at any mu) and its
-// recovery asks for more grip than the path; the sliding-mode laws do not lag, and hold the
-// path down to mu = 0.33 (they lose it at 0.32).
-TEST(ControllersMujoco, KanayamasErrorGrowsFasterThanTheSlidingModeLawsAsFrictionFalls) {
-  const std::vector<double> mus = {0.8, 0.34, 0.33};
+// carries 31 % of it), 12 s, errors after 8 s, well inside each regime: mu = 0.8, far above
+// where any law loses the path, and mu = 0.2, far below. Measured RMS position error over the
+// run / after settling [mm]:
+//   mu = 0.8: kanayama 15.5 / 0.76, twisting 0.443 / 0.198, twisting-implicit 0.521 / 0.383,
+//             qc3 0.536 / 0.396 (the same at mu = 0.5 and 0.45: the grip is never used up);
+//   mu = 0.2: kanayama 3791 / 5309, twisting 5163 / 5962, twisting-implicit 4942 / 5332,
+//             qc3 8016 / 9913.
+// Kanayama's law lags the reference while it speeds up (5.7 cm at most); the sliding-mode laws
+// do not. Where each law is lost is a threshold, measured by a sweep rather than tested here
+// (README, "Friction sweeps": mu* = 0.325 twisting, 0.325 qc3, 0.331 kanayama).
+TEST(ControllersMujoco, KanayamaLagsWhereTheSlidingModeLawsDoNotAndAllLoseThePathFarBelowMuStar) {
   const std::vector<std::string> types = {"kanayama", "twisting", "twisting-implicit", "qc3"};
   const double tol = 0.02;  // the scenario's metrics.tol_pos [m]
-  std::map<std::string, std::vector<Metrics>> m;
-  for (const std::string& type : types)
-    for (double mu : mus)
-      m[type].push_back(run("tight-circle", type,
-                            {"mujoco.mu=" + std::to_string(mu), "simulation.duration=12"}));
+  std::map<std::string, Metrics> high, low;
   for (const std::string& type : types) {
-    std::printf("%-17s RMS error over the run [mm]:", type.c_str());
-    for (std::size_t i = 0; i < mus.size(); ++i)
-      std::printf(" mu %.2f: %.3g (after settling %.3g, peak slip %.3g m/s)", mus[i],
-                  1e3 * m[type][i].position.rms, 1e3 * m[type][i].position.rms_settled,
-                  m[type][i].plant.at("peak_slip_lat_mps"));
-    std::printf("\n");
+    high[type] = run("tight-circle", type, {"mujoco.mu=0.8", "simulation.duration=12"});
+    low[type] = run("tight-circle", type, {"mujoco.mu=0.2", "simulation.duration=12"});
+    std::printf("%-17s RMS error over the run / after settling [mm]: mu 0.8: %.3g / %.3g; "
+                "mu 0.2: %.4g / %.4g\n",
+                type.c_str(), 1e3 * high[type].position.rms, 1e3 * high[type].position.rms_settled,
+                1e3 * low[type].position.rms, 1e3 * low[type].position.rms_settled);
   }
-  // Kanayama tracks at high friction.
-  EXPECT_LT(m["kanayama"][0].position.rms_settled, tol);
-  EXPECT_LT(m["kanayama"][0].position.max_settled, tol);
-  auto rise = [&](const std::string& type, std::size_t i) {
-    return m[type][i].position.rms - m[type][0].position.rms;
-  };
-  for (std::size_t i = 1; i < mus.size(); ++i) {
-    for (const char* type : {"twisting", "twisting-implicit", "qc3"}) {
-      SCOPED_TRACE(std::string(type) + " at mu " + std::to_string(mus[i]));
-      EXPECT_GT(rise("kanayama", i), rise(type, i) + 1e-3);  // by more than 1 mm
-      EXPECT_LT(m[type][i].position.rms_settled, tol);       // the HOSM laws hold the path
-    }
+  for (const std::string& type : types) {
+    SCOPED_TRACE(type);
+    EXPECT_LT(high[type].position.rms_settled, tol);   // every law holds the path at mu 0.8
+    EXPECT_GT(low[type].position.rms_settled, 1.0);    // and none can at mu 0.2
   }
-  EXPECT_GT(m["kanayama"].back().position.rms_settled, tol);  // where Kanayama's is lost
+  for (const char* type : {"twisting", "twisting-implicit", "qc3"})
+    EXPECT_GT(high["kanayama"].position.rms, 10.0 * high[type].position.rms) << type;
 }
 
 }  // namespace

@@ -25,7 +25,9 @@ Metrics run(const Scenario& s, RunResult* out = nullptr) {
   return m;
 }
 
-// Test 2: after 20 s, RMS position error of M < 2 cm and heading error < 0.02 rad at mu 0.8.
+// Test 2 (the issue asked < 2 cm and < 0.02 rad): after 20 s at mu 0.8, measured RMS position
+// error 0.12 mm (straight) and 0.21 mm (circle), heading 3.0e-5 and 1.2e-4 rad; tested
+// within a few times that: 1 mm and 1e-3 rad.
 TEST(MujocoRun, PaperScenariosTrackAtHighFriction) {
   for (const char* name : {"paper-straight", "paper-circle"}) {
     const Scenario s = scenario(name, {"simulation.plant=\"mujoco\"", "mujoco.mu=0.8",
@@ -33,24 +35,27 @@ TEST(MujocoRun, PaperScenariosTrackAtHighFriction) {
     const Metrics m = run(s);
     std::printf("%s on MuJoCo, mu 0.8: RMS after 20 s position %.3g m, heading %.3g rad\n", name,
                 m.position.rms_settled, m.errors.at("theta_err_rad").rms_settled);
-    EXPECT_LT(m.position.rms_settled, 0.02) << name;
-    EXPECT_LT(m.errors.at("theta_err_rad").rms_settled, 0.02) << name;
+    EXPECT_LT(m.position.rms_settled, 1e-3) << name;
+    EXPECT_LT(m.errors.at("theta_err_rad").rms_settled, 1e-3) << name;
   }
 }
 
-// Test 3: below mu_req the tight circle slips sideways; somewhat above it the HOSM holds the
-// tracking error bounded. mu_req = max |a_ref| / g = 0.204 assumes all the weight on the driven
-// wheels; the frictionless caster carries 31% of it (centre of mass 0.2 m ahead of the axle,
-// caster 0.65 m ahead) and the turn shifts load to the outer wheel, so the wheels need more:
-// measured, tracking is lost at mu = 0.3 and holds from mu = 0.35 (1.7 mu_req) on.
-TEST(MujocoRun, TightCircleSlipsBelowMuReqAndTracksAboveIt) {
+// Test 3: well below mu_req the tight circle slips sideways; well above the friction where
+// the HOSM loses the path it holds it within a few times its measured error. mu_req = max
+// |a_ref| / g = 0.204 assumes all the weight on the driven wheels; the frictionless caster
+// carries 31% of it (centre of mass 0.2 m ahead of the axle, caster 0.65 m ahead) and the
+// turn shifts load to the outer wheel, so the wheels need more: the threshold itself, mu* =
+// 0.325 for twisting (1.6 mu_req), is measured by a sweep (README, "Friction sweeps"), not
+// tested here. Tested at mu = 0.1 (0.5 mu_req) and 0.5 (1.5 mu*). Measured at mu = 0.5: RMS
+// after settling 0.17 mm, max 0.25 mm; at mu = 0.1 the path is lost (RMS 13 m).
+TEST(MujocoRun, TightCircleSlipsWellBelowMuReqAndTracksWellAboveMuStar) {
   const Scenario low = scenario("tight-circle", {"mujoco.mu=0.1"});
   RunResult r;
   const Metrics m_low = run(low, &r);
   const double mu_req = r.mu_req;
-  const Metrics m_high = run(scenario("tight-circle", {"mujoco.mu=0.35"}));
+  const Metrics m_high = run(scenario("tight-circle", {"mujoco.mu=0.5"}));
   std::printf("tight circle: mu_req %.3f; mu 0.1: peak lateral slip %.3g m/s, RMS error %.3g m; "
-              "mu 0.35: peak lateral slip %.3g m/s, RMS error %.3g m, max %.3g m\n",
+              "mu 0.5: peak lateral slip %.3g m/s, RMS error %.3g m, max %.3g m\n",
               mu_req, m_low.plant.at("peak_slip_lat_mps"), m_low.position.rms_settled,
               m_high.plant.at("peak_slip_lat_mps"), m_high.position.rms_settled,
               m_high.position.max_settled);
@@ -58,8 +63,8 @@ TEST(MujocoRun, TightCircleSlipsBelowMuReqAndTracksAboveIt) {
   EXPECT_LT(mu_req, 0.23);
   EXPECT_GT(m_low.plant.at("peak_slip_lat_mps"), 0.2);  // slip really arises
   EXPECT_GT(m_low.position.rms_settled, 0.5);           // and no controller can hold the path
-  EXPECT_LT(m_high.position.rms_settled, 0.02);          // measured 8.9 mm
-  EXPECT_LT(m_high.position.max_settled, 0.05);
+  EXPECT_LT(m_high.position.rms_settled, 1e-3);          // measured 0.17 mm
+  EXPECT_LT(m_high.position.max_settled, 1e-3);          // measured 0.25 mm
 }
 
 // Test 4: the same scenario run twice gives byte-identical log.csv.
