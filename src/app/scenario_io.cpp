@@ -80,9 +80,10 @@ Field number_field(const char* name, double& into) {
 void read_fields(const toml::table& t, const std::string& key, const std::string& what,
                  std::initializer_list<Field> fields) {
   for (auto&& [k, v] : t) {
-    const std::string sub = key + "." + std::string(k.str());
+    const std::string_view name = k.str();
+    const std::string sub = key + "." + std::string(name);
     const Field* f = std::find_if(fields.begin(), fields.end(),
-                                  [&](const Field& f) { return k.str() == f.name; });
+                                  [name](const Field& f) { return name == f.name; });
     if (f == fields.end()) {
       std::string names;
       for (const Field& g : fields) names += (names.empty() ? "" : ", ") + std::string(g.name);
@@ -130,8 +131,9 @@ Setter num(Member member) {
 template <class Part>
 void numbers(std::map<std::string, Setter>& t, Part& (*part)(Scenario&),
              std::initializer_list<std::pair<const char*, double Part::*>> fields) {
-  for (const auto& [key, field] : fields) {
-    t[key] = [part, field](Scenario& s, const toml::node& n, Context&, const std::string& k) {
+  for (const auto& f : fields) {
+    double Part::*field = f.second;
+    t[f.first] = [part, field](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       part(s).*field = number(n, k);
     };
   }
