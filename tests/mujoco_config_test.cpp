@@ -39,7 +39,7 @@ TEST(MujocoConfig, ValidateNamesKeyProblemAndValue) {
   EXPECT_EQ(message_with([](MujocoConfig& c) { c.impratio = 0.5; }),
             "mujoco.impratio: must be finite and >= 1 (0.5)");
   EXPECT_EQ(message_with([](MujocoConfig& c) { c.noslip_iterations = -1; }),
-            "mujoco.noslip_iterations: must be >= 0 (-1)");
+            "mujoco.noslip_iterations: must be in [0, 1000] (-1)");
   EXPECT_EQ(message_with([](MujocoConfig& c) { c.solimp[1] = 1.5; }),
             "mujoco.solimp[1]: must be in (0, 1) (1.5)");
   EXPECT_EQ(message_with([](MujocoConfig& c) { c.slope = 2.0; }),
