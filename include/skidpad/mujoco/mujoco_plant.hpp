@@ -27,6 +27,7 @@
 #include "skidpad/estimation/ekf_estimator.hpp"
 #include "skidpad/mujoco/estimator.hpp"
 #include "skidpad/mujoco/model_io.hpp"
+#include "skidpad/mujoco/model_setup.hpp"
 #include "skidpad/mujoco/mujoco_config.hpp"
 #include "skidpad/mujoco/sensor_suite.hpp"
 #include "skidpad/plant/plant.hpp"
@@ -39,7 +40,8 @@ class MujocoPlant final : public Plant {
   // v_x, v_y, v_theta; a_y, a_theta start a_c) on the ground at its rest height, wheels
   // rolling at v_y, v_theta. te: controller period [s], a multiple of config.timestep.
   // Throws std::invalid_argument("<section>.<key>: ...") for bad configuration, a model
-  // that cannot load or lacks a named element, or a geometry that disagrees with `robot`.
+  // that cannot load or lacks a named element, a geometry that disagrees with `robot`, or a
+  // MuJoCo error or run-ending warning while the robot settles at rest.
   // sensors, estimator: what the controller and the torque map see (the oracle profile and
   // estimator by default: today's ideal sensors); nominal: the torque map's model error.
   MujocoPlant(const MujocoConfig& config, const RobotParams& robot, const BodyState& initial,
@@ -50,7 +52,8 @@ class MujocoPlant final : public Plant {
   BodyState measure() const override { return ekf_ ? measured_ : estimator_.state(); }
   // From qpos, qvel; a_y, a_theta from qacc of the last physics step.
   BodyState truth() const override;
-  // Throws std::runtime_error if MuJoCo reports a bad qpos, qvel or qacc (divergence).
+  // Throws PlantDiverged on a MuJoCo error or a warning after which the simulation is wrong
+  // (bad qpos, qvel or qacc; contact or constraint buffer full; singular inertia).
   void advance(const Command& command, double duration) override;
 
   // Per sample, from the true state: slip_lat_mps (v_x of N); per wheel slip_long_*_mps
@@ -91,9 +94,11 @@ class MujocoPlant final : public Plant {
   void start_ekf(const RobotParams& robot, const BodyState& initial, const SensorsConfig& sensors,
                  const EstimatorConfig& estimator, const NominalScale& nominal);
   void estimation_values(const BodyState& truth, std::vector<double>& out) const;
-  void find_elements();
-  void configure(const RobotParams& robot);
+  void configure(const RobotParams& robot);  // the steps of model_setup.hpp, in order
   void place(const BodyState& initial);
+  // What MuJoCo said if a warning that ends a run was raised since the last call ("" if
+  // none); the other warnings are reported on stderr.
+  std::string new_fatal_warning(WarningCapture& warnings);
   void apply_friction_map();
   // The torque map (1 kHz) on measured signals: velocities s and wheel speeds omega [rad/s].
   Eigen::Vector2d torques_for(const Command& command, const DriveState& s,
@@ -110,11 +115,7 @@ class MujocoPlant final : public Plant {
   std::string file_;          // resolved MJCF path
   ModelPtr m_;
   DataPtr d_;
-  // Model element ids.
-  int chassis_ = -1, site_N_ = -1, site_M_ = -1;
-  int wheel_body_[2] = {-1, -1}, wheel_geom_[2] = {-1, -1}, wheel_dof_[2] = {-1, -1};
-  int actuator_[2] = {-1, -1}, caster_geom_ = -1;
-  SensorLayout sensors_;
+  RobotElements el_;  // model element ids
   DriveParams drive_;
   SupportModel support_;
   // State beyond MuJoCo's.
@@ -124,7 +125,7 @@ class MujocoPlant final : public Plant {
   Eigen::Vector2d mu_ = Eigen::Vector2d::Zero();           // friction at the wheels [-]
   // Mean ground force on each wheel over the last advance, world [N].
   Eigen::Vector3d contact_force_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  int bad_state_warnings_ = 0;
+  int fatal_warning_count_ = 0;  // of MuJoCo's warnings that end a run, so far
   double theta_truth_ = 0.0;  // last true heading, to unwrap the next [rad]
   std::optional<SlipController> slip_;  // [mujoco.traction], when on
   // With the EKF (set up by start(), so declared before estimator_): the real sensors.
