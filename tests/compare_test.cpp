@@ -72,7 +72,7 @@ class Compare : public test::CliTest {};
 
 TEST_F(Compare, PaperPlantWritesOneRowAControllerAndTheRunsFiles) {
   const test::Outcome o = run("compare " + test::scenario_path("paper-circle") +
-                              " --set simulation.duration=3 --set metrics.settle_time=2" +
+                              " --set simulation.duration=20" +
                               " --out result");
   ASSERT_EQ(o.status, 0) << o.err;
   const fs::path out = dir_ / "result";

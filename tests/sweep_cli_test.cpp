@@ -217,6 +217,61 @@ TEST_F(SweepCli, ListOptionsBeforeTheScenarioDoNotSwallowIt) {
   EXPECT_EQ(lines(dir_ / "lists" / "results.csv"), 1u + 4u);
 }
 
+// A basin map on the paper plant: two varied keys of [initial], no frictions; the grid
+// prints as written; each controller's share of converging starts is its ok rows.
+TEST_F(SweepCli, PaperPlantBasinMapOverTwoInitialKeys) {
+  const Outcome o = run(
+      "sweep circle.toml --plant paper --controller twisting,kanayama"
+      " --vary initial.theta=0:0.6:3 --vary initial.x=-0.2,0.2 --out basin");
+  ASSERT_EQ(o.status, 0) << o.err;
+  const fs::path d = dir_ / "basin";
+  const std::string csv = slurp(d / "results.csv");
+  EXPECT_EQ(lines(d / "results.csv"), 1u + 2u * 3u * 2u);
+  EXPECT_NE(csv.find("grid,2,2,,twisting,0.3,-0.2,"), std::string::npos) << csv;  // no mu
+  EXPECT_EQ(csv.find("0.30000000000000004"), std::string::npos) << csv;
+  for (const char* f : {"sweep.gp", "slip.gp", "sweep.png"}) EXPECT_FALSE(fs::exists(d / f)) << f;
+  const std::string gp = slurp(d / "basin.gp");
+  EXPECT_NE(gp.find("set xtics ('0' 0, '0.3' 1, '0.6' 2)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("'kanayama: "), std::string::npos) << gp;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
+    EXPECT_EQ(slurp(d / "basin.png").rfind("\x89PNG", 0), 0u);
+  const nlohmann::json r = nlohmann::json::parse(slurp(d / "results.json"));
+  EXPECT_FALSE(r.contains("critical"));
+  EXPECT_EQ(r["arguments"]["plant"], "paper");
+  ASSERT_EQ(r["basin"]["controllers"].size(), 2u);
+  EXPECT_EQ(r["basin"]["x"], "initial.theta");
+  for (const nlohmann::json& c : r["basin"]["controllers"]) {
+    std::size_t ok = 0;
+    for (const nlohmann::json& row : r["rows"])
+      ok += row["controller"] == c["controller"] && row["status"] == "ok";
+    EXPECT_EQ(c["starts"], 6u);
+    EXPECT_EQ(c["converging"], ok) << c.dump();
+    EXPECT_DOUBLE_EQ(c["share"].get<double>(), ok / 6.0);
+  }
+  EXPECT_NE(o.out.find("converging starts (status ok)"), std::string::npos) << o.out;
+  expect_bad_input("sweep circle.toml --plant paper --mu 0.5 --out other",
+                   "--mu: the paper plant has no friction");
+  // Sharded and merged, the paper plant's sweep is the same sweep.
+  const std::string args = "sweep circle.toml --plant paper --controller twisting,kanayama"
+                           " --vary initial.theta=0:0.6:3 --vary initial.x=-0.2,0.2";
+  ASSERT_EQ(run(args + " --shard 1/2 --out p1").status, 0);
+  ASSERT_EQ(run(args + " --shard 2/2 --out p2").status, 0);
+  const Outcome merged = run("merge p1 p2 --out merged");
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  expect_same_results("basin", "merged");
+  EXPECT_EQ(slurp(d / "basin.gp"), slurp(dir_ / "merged" / "basin.gp"));
+}
+
+// --tol is metrics.tol_lost: the same runs and statuses either way.
+TEST_F(SweepCli, TolIsAShorthandForMetricsTolLost) {
+  ASSERT_EQ(run("sweep circle.toml --mu 0.05,0.5 --tol 0.02 --out a").status, 0);
+  ASSERT_EQ(run("sweep circle.toml --mu 0.05,0.5 --set metrics.tol_lost=0.02 --out b").status, 0);
+  EXPECT_EQ(slurp(dir_ / "a" / "results.csv"), slurp(dir_ / "b" / "results.csv"));
+  EXPECT_NE(slurp(dir_ / "a" / "results.csv").find("0.02 m"), std::string::npos);
+  expect_bad_input("sweep circle.toml --mu 0.5 --tol 0.02 --set metrics.tol_lost=0.02 --out c",
+                   "also given as --tol");
+}
+
 TEST_F(SweepCli, BadInputGetsOneLineExitTwoAndNoDirectory) {
   const std::string s = "sweep circle.toml --out result";
   expect_bad_input(s + " --mu 0.5:0.1:3", "--mu 0.5:0.1:3: start must be below stop");
@@ -227,7 +282,7 @@ TEST_F(SweepCli, BadInputGetsOneLineExitTwoAndNoDirectory) {
   expect_bad_input(s + " --mu 0.1,0.5 --controller twisting,nonesuch", "unknown controller");
   expect_bad_input(s + " --mu 0.1,0.5 --tol 0", "--tol: must be finite and > 0");
   expect_bad_input(s + " --mu 0.1,0.5 --set simulation.plant=paper",
-                   "always runs the MuJoCo plant");
+                   "give the plant with --plant");
   expect_bad_input(s + " --mu 0.1,0.5 --set metrics.settle_time=5",
                    "must be below simulation.duration");
   expect_bad_input(s + " --mu 0.1,0.5 --shard 4/3", "--shard 4/3");

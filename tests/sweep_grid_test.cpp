@@ -41,12 +41,29 @@ TEST(SweepGrid, RangeHasCountPointsEvenlySpacedWithBothEndsExact) {
     ASSERT_EQ(v.size(), n);
     EXPECT_EQ(number(v.front()), a);
     EXPECT_EQ(number(v.back()), b);
+    // Each point within 1e-12 max(|a|, |b|) of a + i (b - a) / (n - 1).
     const double h = (b - a) / static_cast<double>(n - 1);
     for (std::size_t i = 1; i < n; ++i)
-      EXPECT_NEAR(number(v[i]) - number(v[i - 1]), h, 1e-12 * (1.0 + std::abs(a) + std::abs(b)));
+      EXPECT_NEAR(number(v[i]), a + static_cast<double>(i) * h,
+                  1e-12 * std::max(std::abs(a), std::abs(b)) + 1e-15);
   }
   EXPECT_EQ(parse_friction_list("0.02:1.0:25").size(), 25u);
-  EXPECT_EQ(parse_friction_list("0.02:1.0:25")[12], 0.02 + 0.98 * 12 / 24);
+  EXPECT_EQ(parse_friction_list("0.02:1.0:25")[12], 0.51);
+}
+
+// The grid prints as a user writes it: the shortest decimal within 1e-12, not the
+// rounding residue of floating point (0.1 + 0.2 = 0.30000000000000004).
+TEST(SweepGrid, RangePointsAreTheShortestDecimalsNearThem) {
+  EXPECT_EQ(parse_value_list("0:0.6:3", "--x"), (std::vector<std::string>{"0", "0.3", "0.6"}));
+  EXPECT_EQ(parse_value_list("-1.2:1.2:9", "--x"),
+            (std::vector<std::string>{"-1.2", "-0.9", "-0.6", "-0.3", "0", "0.3", "0.6", "0.9",
+                                      "1.2"}));
+  EXPECT_EQ(parse_value_list("0.1:0.7:4", "--x"),
+            (std::vector<std::string>{"0.1", "0.3", "0.5", "0.7"}));
+  EXPECT_EQ(parse_value_list("-2:2:5", "--x"),
+            (std::vector<std::string>{"-2", "-1", "0", "1", "2"}));
+  // A third is no short decimal: twelve digits put it within 1e-12.
+  EXPECT_EQ(parse_value_list("0:1:4", "--x")[1], "0.333333333333");
 }
 
 TEST(SweepGrid, ListsKeepTheirOrderAndNumbersTheirShortestForm) {
@@ -98,7 +115,7 @@ TEST(SweepGrid, VaryTakesKnownKeysAndSuggestsForUnknownOnes) {
   EXPECT_NE(message([] { parse_vary("mujoco.mu=0.1,0.2"); }).find("--mu"), std::string::npos);
   EXPECT_NE(message([] { parse_vary("controller.type=a,b"); }).find("--controller"),
             std::string::npos);
-  EXPECT_NE(message([] { parse_vary("simulation.plant=paper"); }).find("MuJoCo"),
+  EXPECT_NE(message([] { parse_vary("simulation.plant=paper"); }).find("--plant"),
             std::string::npos);
   EXPECT_NE(message([] { parse_vary("robot.m"); }).find("section.key=LIST"), std::string::npos);
   EXPECT_NE(message([] { parse_vary("robot.m=3:1:2"); }).find("--vary robot.m 3:1:2"),

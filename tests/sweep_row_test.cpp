@@ -26,11 +26,11 @@ Scenario tight_circle(const std::string& plant, double mu) {
 }
 
 // The rules of sweep_row.hpp, recomputed from the log.
-SweepStatus expected_status(const RunResult& run, const Scenario& s, double tol) {
-  if (run.status == RunStatus::diverged) return SweepStatus::diverged;
+Status expected_status(const RunResult& run, const Scenario& s, double tol) {
+  if (run.status == RunStatus::diverged) return Status::diverged;
   const std::vector<double> tilt = run.log.column("tilt_rad");
   for (double a : tilt)
-    if (a > M_PI / 4) return SweepStatus::tipped_over;
+    if (a > M_PI / 4) return Status::tipped_over;
   const std::vector<double> t = run.log.column("t_s"), x = run.log.column("x_err_m"),
                             y = run.log.column("y_err_m"), th = run.log.column("theta_err_rad");
   double sum = 0.0;
@@ -41,36 +41,37 @@ SweepStatus expected_status(const RunResult& run, const Scenario& s, double tol)
     inside_at_end = e <= tol && std::abs(th[k]) <= s.metrics.tol_theta;
     if (t[k] >= s.metrics.settle_time) sum += e * e, ++n;
   }
-  if (!inside_at_end || !(std::sqrt(sum / n) < tol)) return SweepStatus::lost_tracking;
-  return SweepStatus::ok;
+  if (!inside_at_end || !(std::sqrt(sum / n) < tol)) return Status::lost_tracking;
+  return Status::ok;
 }
 
 TEST(SweepRow, StatusFollowsTheRulesOnRealMujocoRuns) {
   const double tol = 0.05;
-  std::vector<SweepStatus> seen;
+  std::vector<Status> seen;
   for (double mu : {0.02, 0.1, 0.14, 0.5}) {
-    const Scenario s = tight_circle("mujoco", mu);
+    Scenario s = tight_circle("mujoco", mu);
+    s.metrics.tol_lost = tol;
     const RunResult run = simulate(s);
     SweepRow row;
-    classify(row, run, s, tol);
+    fill_row(row, run, s);
     EXPECT_EQ(row.status, expected_status(run, s, tol)) << mu << ": " << row.failure;
-    EXPECT_EQ(row.failure.empty(), row.status == SweepStatus::ok) << row.failure;
+    EXPECT_EQ(row.failure.empty(), row.status == Status::ok) << row.failure;
     ASSERT_TRUE(row.rms_pos && row.peak_slip_lat && row.peak_slip_ratio && row.energy &&
                 row.torque_tv_rate && row.max_tilt && row.mu_req);
     EXPECT_EQ(*row.mu_req, run.mu_req);
     EXPECT_GT(*row.energy, 0.0);
     seen.push_back(row.status);
   }
-  EXPECT_NE(seen.front(), SweepStatus::ok);             // mu 0.02 is far below mu_req
-  EXPECT_EQ(seen.back(), SweepStatus::ok);              // mu 0.5 is far above it
+  EXPECT_NE(seen.front(), Status::ok);             // mu 0.02 is far below mu_req
+  EXPECT_EQ(seen.back(), Status::ok);              // mu 0.5 is far above it
 }
 
 TEST(SweepRow, NonFiniteStateIsDivergedWithoutMetrics) {
   Scenario s = load_scenario(circle, {"simulation.duration=4", "metrics.settle_time=2",
                                       "controller.lambda_m1=1e300", "controller.lambda_M1=1e307"});
   SweepRow row;
-  run_row(row, s, 0.05);
-  EXPECT_EQ(row.status, SweepStatus::diverged);
+  run_row(row, s);
+  EXPECT_EQ(row.status, Status::diverged);
   EXPECT_NE(row.failure.find("non-finite"), std::string::npos) << row.failure;
   EXPECT_FALSE(row.rms_pos);
   EXPECT_TRUE(row.mu_req);
@@ -78,8 +79,8 @@ TEST(SweepRow, NonFiniteStateIsDivergedWithoutMetrics) {
 
 TEST(SweepRow, PaperPlantRunWithinToleranceIsOk) {
   SweepRow row;
-  run_row(row, tight_circle("paper", 0.8), 0.05);
-  EXPECT_EQ(row.status, SweepStatus::ok) << row.failure;
+  run_row(row, tight_circle("paper", 0.8));
+  EXPECT_EQ(row.status, Status::ok) << row.failure;
   EXPECT_FALSE(row.peak_slip_ratio);  // the paper plant has no wheels
 }
 
@@ -97,10 +98,10 @@ TEST(SweepRow, JsonRoundTripIsExact) {
     r.refine = trial % 2;
     r.group = rng() % 7;
     r.point = rng() % 100;
-    r.mu = std::ldexp(static_cast<double>(rng()), -32);
+    if (trial % 7) r.mu = std::ldexp(static_cast<double>(rng()), -32);  // else the paper plant
     r.controller = trial % 3 ? "twisting" : "qc3";
     r.values = {std::to_string(rng() % 50), trial % 2 ? "pyramidal" : "elliptic"};
-    r.status = static_cast<SweepStatus>(rng() % 5);
+    r.status = static_cast<Status>(rng() % 5);
     r.failure = trial % 5 ? "" : "a \"quoted\", comma";
     for (auto* m : {&r.rms_pos, &r.max_pos, &r.rms_theta, &r.max_theta, &r.convergence_time,
                     &r.torque_tv_rate, &r.energy, &r.peak_slip_lat, &r.peak_slip_ratio, &r.max_tilt,
@@ -110,6 +111,7 @@ TEST(SweepRow, JsonRoundTripIsExact) {
     const SweepRow back = row_from_json(nlohmann::json::parse(line), keys);
     EXPECT_EQ(row_json(back, keys).dump(), line);
     EXPECT_EQ(back.mu, r.mu);
+    EXPECT_EQ(back.mu.has_value(), r.mu.has_value());
     EXPECT_EQ(back.rms_pos, r.rms_pos);
     EXPECT_EQ(back.mu_req, r.mu_req);
     EXPECT_EQ(back.values, r.values);
@@ -126,7 +128,7 @@ TEST(SweepRow, CsvHasAHeaderAndQuotesText) {
   r.mu = 0.1;
   r.controller = "twisting";
   r.values = {"30"};
-  r.status = SweepStatus::lost_tracking;
+  r.status = Status::lost_tracking;
   r.rms_pos = 0.25;
   r.failure = "RMS 0.25 m, \"far\"";
   EXPECT_EQ(rows_csv({r}, {"robot.m"}),

@@ -28,7 +28,7 @@ SweepRow row(std::size_t point, double mu) {
   r.mu = mu;
   r.controller = "twisting";
   r.values = {"30"};
-  r.status = SweepStatus::ok;
+  r.status = Status::ok;
   r.rms_pos = 0.01 * mu;
   return r;
 }

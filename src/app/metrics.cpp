@@ -115,7 +115,7 @@ struct MetricsAccumulator::State {
   double te;
   // Column indices (-1: absent).
   int t = -1, ex = -1, ey = -1, eth = -1, s1 = -1, s2 = -1, ds1 = -1, ds2 = -1, w1 = -1,
-      w2 = -1, tl = -1, tr = -1, wl = -1, wr = -1;
+      w2 = -1, tl = -1, tr = -1, wl = -1, wr = -1, tilt = -1;
   int errors[6] = {};
   std::vector<std::pair<std::string, int>> peaks;  // present peak columns
 
@@ -137,6 +137,7 @@ struct MetricsAccumulator::State {
   int est_pos = -1, est_theta = -1, est_vx = -1, nees = -1;
   StatsSum est_pos_stats, est_theta_stats, est_vx_stats;
   double nees_sum = 0.0, nees_sum_settled = 0.0;
+  StatusTracker status{config};
 
   double tv_rate(double tv, double t0, std::size_t k0) const {
     return k0 + 1 >= n ? 0.0 : tv / (t_last - t0);
@@ -147,6 +148,7 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config, double te)
     : state_(std::make_unique<State>()) {
   state_->config = config;
   state_->te = te;
+  state_->status = StatusTracker(config);
 }
 
 MetricsAccumulator::~MetricsAccumulator() = default;
@@ -167,6 +169,8 @@ void MetricsAccumulator::begin(const std::vector<std::string>& columns, std::siz
   S.w1 = find("w1_tilde_mps3"), S.w2 = find("w2_tilde_mps3");
   S.tl = find("tau_left_Nm"), S.tr = find("tau_right_Nm");
   S.wl = find("omega_left_radps"), S.wr = find("omega_right_radps");
+  S.tilt = find("tilt_rad");
+  S.status = StatusTracker(config);
   for (int i = 0; i < 6; ++i) S.errors[i] = find(error_columns[i]);
   for (const char* c : peak_columns)
     if (find(c) >= 0) S.peaks.emplace_back(c, find(c));
@@ -201,6 +205,7 @@ void MetricsAccumulator::append(std::span<const double> row) {
   if (S.last_out) S.t_after_out = t;
   S.last_out = pos > S.config.tol_pos || std::abs(at(S.eth)) > S.config.tol_theta;
   S.any_out = S.any_out || S.last_out;
+  S.status.add(t, pos, at(S.eth), S.tilt >= 0 ? std::optional(at(S.tilt)) : std::nullopt);
   if (settled) {
     S.s1_steady = std::max(S.s1_steady, std::abs(at(S.s1)));
     S.s2_steady = std::max(S.s2_steady, std::abs(at(S.s2)));
@@ -246,13 +251,16 @@ void MetricsAccumulator::append(std::span<const double> row) {
 Metrics MetricsAccumulator::finish(const RunOutcome& run) {
   State& S = *state_;
   Metrics m;
-  m.status = run.status == RunStatus::ok ? "ok" : "diverged";
   m.mu_req = run.mu_req;
   m.mu_phys = run.mu_phys;
-  if (S.n == 0) return m;
+  if (S.n == 0) {
+    m.verdict = S.status.verdict(run, 0.0);
+    return m;
+  }
   m.duration = S.t_last;
   for (int i = 0; i < 6; ++i) m.errors[error_columns[i]] = S.error_stats[i].result();
   m.position = S.position.result();
+  m.verdict = S.status.verdict(run, m.position.rms_settled);
   // The ball is entered for good after the last sample outside it.
   if (run.status == RunStatus::ok && !S.last_out)
     m.convergence_time = S.any_out ? S.t_after_out : S.t_first;
@@ -330,13 +338,15 @@ std::string metrics_json(const Metrics& m, const RunOutcome& run, const Scenario
   j["scenario"] = scenario.name;
   j["controller"] = run.controller;
   j["plant"] = scenario.simulation.plant == PlantKind::paper ? "paper" : "mujoco";
-  j["status"] = m.status;
-  if (!run.failure.empty()) j["failure"] = run.failure;
+  j["status"] = status_name(m.verdict.status);
+  if (!m.verdict.reason.empty()) j["failure"] = m.verdict.reason;
   j["duration_s"] = m.duration;
   j["settle_time_s"] = scenario.metrics.settle_time;
   j["position_error_m"] = stats_json(m.position);
   for (const auto& [name, s] : m.errors) j["errors"][name] = stats_json(s);
-  j["tolerance"] = {{"pos_m", scenario.metrics.tol_pos}, {"theta_rad", scenario.metrics.tol_theta}};
+  j["tolerance"] = {{"pos_m", scenario.metrics.tol_pos},
+                    {"theta_rad", scenario.metrics.tol_theta},
+                    {"lost_m", scenario.metrics.tol_lost}};
   j["convergence_time_s"] = m.convergence_time ? ordered_json(*m.convergence_time) : nullptr;
   j["s_steady_mps"] = {m.s1_steady, m.s2_steady};
   j["phi_max_mps3"] = {m.phi1_max, m.phi2_max};

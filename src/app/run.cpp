@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "skidpad/app/number_text.hpp"
+#include "skidpad/app/run_status.hpp"
 #include "skidpad/app/scenario_io.hpp"
 #include "skidpad/core/errors.hpp"
 #include "skidpad/mujoco/mujoco_plant.hpp"
@@ -89,8 +91,13 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
       result.failure = msg.str();
       break;
     }
-    const ControllerOutput out = controller->step({ref.t, plant->measure(), ref});
     const TrackingErrors e = tracking_errors(truth, ref);
+    if (const auto away = runaway(truth, e, scenario.metrics)) {
+      result.status = RunStatus::diverged;
+      result.failure = *away + " at t = " + decimal_text(ref.t, 1e-9) + " s";
+      break;
+    }
+    const ControllerOutput out = controller->step({ref.t, plant->measure(), ref});
     row = {ref.t,          truth.p_WM.x(),      truth.p_WM.y(),      truth.theta,
            ref.p_WMr.x(),  ref.p_WMr.y(),       ref.theta_r,         e.x,
            e.y,            e.theta,             e.v_x,               e.v_y,

@@ -65,6 +65,9 @@ void Scenario::validate() const {
   require_positive("metrics.tol_pos", metrics.tol_pos);
   render.validate();
   require_positive("metrics.tol_theta", metrics.tol_theta);
+  require_positive("metrics.tol_lost", metrics.tol_lost);
+  require_positive("metrics.runaway_pos", metrics.runaway_pos);
+  require_positive("metrics.runaway_speed", metrics.runaway_speed);
 }
 
 }  // namespace skidpad

@@ -255,6 +255,10 @@ const std::map<std::string, Setter>& key_table() {
     t["metrics.settle_time"] = num([](Scenario& s) -> double& { return s.metrics.settle_time; });
     t["metrics.tol_pos"] = num([](Scenario& s) -> double& { return s.metrics.tol_pos; });
     t["metrics.tol_theta"] = num([](Scenario& s) -> double& { return s.metrics.tol_theta; });
+    t["metrics.tol_lost"] = num([](Scenario& s) -> double& { return s.metrics.tol_lost; });
+    t["metrics.runaway_pos"] = num([](Scenario& s) -> double& { return s.metrics.runaway_pos; });
+    t["metrics.runaway_speed"] =
+        num([](Scenario& s) -> double& { return s.metrics.runaway_speed; });
     // [mujoco] keys
     t["mujoco.model"] = [](Scenario& s, const toml::node& n, Context&, const std::string& k) {
       s.mujoco.model = text(n, k);

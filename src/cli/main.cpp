@@ -118,7 +118,8 @@ int run_command(const RunOptions& o) {
   } catch (const std::runtime_error& e) {
     throw OutputError(e.what());
   }
-  std::cout << "skidpad: " << scenario.name << " (" << run.controller << "): ";
+  std::cout << "skidpad: " << scenario.name << " (" << run.controller
+            << "): " << status_name(m.verdict.status) << "; ";
   if (m.duration >= scenario.metrics.settle_time)
     std::cout << "RMS position error " << m.position.rms_settled << " m and max |theta~| "
               << m.errors.at("theta_err_rad").max_settled << " rad after "
@@ -133,10 +134,13 @@ int run_command(const RunOptions& o) {
   if (recorder)
     std::cout << "skidpad: rendered " << recorder->frames() << " frames into "
               << render_config(scenario, o.render).dir << "\n";
-  if (run.status == RunStatus::diverged) {
-    std::cerr << "skidpad: " << o.scenario << ": " << run.failure << "\n";
+  if (m.verdict.status == Status::diverged) {
+    std::cerr << "skidpad: " << o.scenario << ": " << m.verdict.reason << "\n";
     return diverged;
   }
+  if (m.verdict.status != Status::ok)  // the run is done: exit 0, and say so
+    std::cerr << "skidpad: " << o.scenario << ": " << status_name(m.verdict.status) << ": "
+              << m.verdict.reason << "\n";
   return ok;
 }
 
@@ -176,17 +180,20 @@ struct SweepCommands {
   CLI::App* merge = nullptr;
   SweepOptions options;
   std::string shard;                    // --shard K/N; empty: from Slurm's variables
+  std::string plant;                    // --plant
   std::vector<std::string> merge_dirs;  // merge's shard directories
 };
 
 void add_sweep_commands(CLI::App& app, SweepCommands& c) {
   SweepOptions& o = c.options;
   c.sweep = app.add_subcommand(
-      "sweep", "Run a scenario on the MuJoCo plant over frictions, controllers and other keys; "
-               "find the critical friction mu* per controller");
+      "sweep", "Run a scenario over frictions, controllers and other keys; find the critical "
+               "friction mu* per controller (MuJoCo) and draw basin maps (two varied keys)");
   c.sweep->add_option("scenario", o.scenario, "Scenario file (TOML)")->required();
-  c.sweep->add_option("--mu", o.mu, "Frictions: start:stop:count (both ends included) or a,b,c")
-      ->required();
+  c.sweep->add_option("--plant", c.plant, "mujoco (default) or paper (no frictions, no --mu)");
+  c.sweep->add_option("--mu", o.mu,
+                      "Frictions: start:stop:count (both ends included) or a,b,c; required on "
+                      "MuJoCo");
   // One value an occurrence, so that a list option does not swallow the scenario after it.
   c.sweep->add_option("--controller", o.controllers, "Controller types (default: the scenario's)")
       ->delimiter(',')
@@ -203,8 +210,10 @@ void add_sweep_commands(CLI::App& app, SweepCommands& c) {
   c.sweep->add_option("--shard", c.shard,
                       "Run only slice K of N, K from 1 (default: SLURM_ARRAY_TASK_ID - "
                       "SLURM_ARRAY_TASK_MIN + 1 of SLURM_ARRAY_TASK_COUNT when set)");
-  c.sweep->add_option("--tol", o.tol, "Tolerance on the RMS position error after settling [m]")
-      ->capture_default_str();
+  c.sweep->add_option("--tol", o.tol,
+                      "Shorthand for --set metrics.tol_lost: tracking is lost when the position "
+                      "error never stays within it or its RMS after settling reaches it [m] "
+                      "(default: the scenario's, 0.05)");
   c.sweep->add_option("--mu-precision", o.mu_precision, "Bisection precision of mu* [-]")
       ->capture_default_str();
   c.sweep->add_flag("--force", o.force, "Replace a sweep with other arguments in --out");
@@ -222,6 +231,10 @@ void add_sweep_commands(CLI::App& app, SweepCommands& c) {
 int sweep_command(const SweepCommands& c) {
   SweepOptions o = c.options;
   if (!c.shard.empty()) o.shard = c.shard;
+  if (c.plant == "paper")
+    o.plant = PlantKind::paper;
+  else if (!c.plant.empty() && c.plant != "mujoco")
+    throw InputError("--plant " + c.plant + ": expected paper or mujoco");
   const bool tty = ::isatty(STDERR_FILENO);
   try {
     const SweepReport r =

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "skidpad/app/figure.hpp"
+#include "skidpad/app/number_text.hpp"
 #include "skidpad/app/output_dir.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/run_output.hpp"
@@ -23,12 +24,6 @@ namespace fs = std::filesystem;
 std::optional<double> plant_metric(const Metrics& m, const char* name) {
   const auto it = m.plant.find(name);
   return it == m.plant.end() ? std::nullopt : std::optional<double>(it->second);
-}
-
-std::string shortest(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
 }
 
 std::string three_digits(double v) {
@@ -145,12 +140,22 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const Scenario
   for (const Column* c : shown) md << " " << c->md << " |", rule += "---:|";
   md << "\n" << rule << "\n";
   for (const CompareRow& r : rows) {
-    md << "| " << r.controller << " | " << r.metrics.status << " |";
+    const std::string status = status_name(r.metrics.verdict.status);
+    md << "| " << r.controller << " | "
+       << (r.metrics.verdict.status == Status::ok ? status : "**" + status + "**") << " |";
     for (const Column* c : shown) {
       const std::optional<double> v = c->value(r);
       md << " " << (v ? three_digits(c->md_scale * *v) : "-") << " |";
     }
     md << "\n";
+  }
+  // Why each run in bold is not ok (rules: app/run_status.hpp, README).
+  bool first = true;
+  for (const CompareRow& r : rows) {
+    if (r.metrics.verdict.status == Status::ok) continue;
+    md << (first ? "\n" : "") << "- **" << r.controller << "**: "
+       << status_name(r.metrics.verdict.status) << ", " << r.metrics.verdict.reason << "\n";
+    first = false;
   }
   return md.str();
 }
@@ -161,10 +166,10 @@ std::string compare_csv(const std::vector<CompareRow>& rows) {
   for (const Column& c : columns()) csv << "," << c.csv;
   csv << "\n";
   for (const CompareRow& r : rows) {
-    csv << r.controller << "," << r.metrics.status;
+    csv << r.controller << "," << status_name(r.metrics.verdict.status);
     for (const Column& c : columns()) {
       const std::optional<double> v = c.value(r);
-      csv << "," << (v ? shortest(*v) : "");
+      csv << "," << (v ? number_text(*v) : "");
     }
     csv << "\n";
   }
@@ -253,7 +258,6 @@ CompareReport run_compare(const CompareOptions& o) {
     CompareRow row;
     row.controller = types[i];
     row.has_w_tilde = run.log.index("w1_mps3") >= 0;
-    row.failure = run.failure;
     has_torque = has_torque || run.log.index("tau_left_Nm") >= 0;
     try {
       const fs::path run_dir = dir->path() / types[i];

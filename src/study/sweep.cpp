@@ -13,6 +13,7 @@
 #include "skidpad/app/figure.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/scenario_io.hpp"
+#include "skidpad/study/sweep_basin.hpp"
 #include "skidpad/study/sweep_critical.hpp"
 #include "skidpad/study/sweep_grid.hpp"
 #include "skidpad/study/sweep_plot.hpp"
@@ -31,6 +32,7 @@ using nlohmann::ordered_json;
 // Everything a sweep needs, checked before anything runs.
 struct Plan {
   std::string name;            // the scenario's
+  bool paper = false;          // the paper plant: no frictions, no mu*
   std::optional<Shard> shard;  // unset: the whole grid
   SweepGrid grid{{}, {}};
   std::vector<std::string> keys;         // the varied keys besides controller.type
@@ -73,10 +75,15 @@ void require_positive(const char* option, double x) {
 
 Plan make_plan(const SweepOptions& o) {
   Plan p;
-  const std::vector<double> mu = parse_friction_list(o.mu);
-  require_positive("--tol", o.tol);
+  p.paper = o.plant == PlantKind::paper;
+  std::vector<double> mu;
+  if (p.paper && !o.mu.empty())
+    throw InputError("--mu: the paper plant has no friction; leave --mu out");
+  if (!p.paper && o.mu.empty())
+    throw InputError("--mu is required on the MuJoCo plant (start:stop:count or a,b,c)");
+  if (!p.paper) mu = parse_friction_list(o.mu);
+  if (o.tol) require_positive("--tol", *o.tol);
   require_positive("--mu-precision", o.mu_precision);
-  p.tol = o.tol;
   p.mu_precision = o.mu_precision;
   std::set<std::string> set_keys;
   for (const std::string& s : o.sets) {
@@ -85,7 +92,9 @@ Plan make_plan(const SweepOptions& o) {
     if (key == "controller.type")
       throw InputError("--set controller.type: give the controllers with --controller");
     if (key == "simulation.plant")
-      throw InputError("--set simulation.plant: a sweep always runs the MuJoCo plant");
+      throw InputError("--set simulation.plant: give the plant with --plant");
+    if (key == "metrics.tol_lost" && o.tol)
+      throw InputError("--set metrics.tol_lost: also given as --tol (its shorthand); give one");
     set_keys.insert(key);
   }
   std::vector<SweepAxis> axes(1);
@@ -99,6 +108,7 @@ Plan make_plan(const SweepOptions& o) {
   }
   const Scenario base = load_scenario(o.scenario, o.sets);
   p.name = base.name;
+  p.tol = o.tol.value_or(base.metrics.tol_lost);
   axes[0] = {"controller.type",
              o.controllers.empty() ? std::vector{base.controller.type} : o.controllers};
   for (std::size_t i = 0; i < axes[0].values.size(); ++i) {
@@ -121,8 +131,10 @@ Plan make_plan(const SweepOptions& o) {
     std::vector<std::string> overrides = o.sets;
     for (std::size_t i = 1; i < v.size(); ++i) overrides.push_back(p.keys[i - 1] + "=" + v[i]);
     overrides.push_back("controller.type=\"" + v[0] + "\"");
-    overrides.push_back("simulation.plant=\"mujoco\"");
+    overrides.push_back(std::string("simulation.plant=\"") + (p.paper ? "paper" : "mujoco") +
+                        "\"");
     Scenario s = load_scenario(o.scenario, overrides);
+    s.metrics.tol_lost = p.tol;
     const std::string where = o.scenario.string() + ": " + group_title(p, g) + ": ";
     if (!(s.metrics.settle_time < s.simulation.duration))
       throw InputError(where + "metrics.settle_time (" + number_text(s.metrics.settle_time) +
@@ -151,6 +163,7 @@ Plan make_plan(const SweepOptions& o) {
             {"tol_m", p.tol},
             {"mu_precision", p.mu_precision},
             {"shard", p.shard ? json(p.shard->text()) : json(nullptr)}};
+  if (p.paper) p.args["plant"] = "paper";  // MuJoCo, the default, is left out as before
   return p;
 }
 
@@ -159,6 +172,7 @@ SweepOptions options_from_args(const json& args, const fs::path& where) {
   SweepOptions o;
   try {
     o.scenario = args.at("scenario").get<std::string>();
+    if (args.value("plant", "mujoco") == "paper") o.plant = PlantKind::paper;
     std::string mu;
     for (const json& m : args.at("mu")) {
       if (!mu.empty()) mu += ',';
@@ -185,7 +199,8 @@ SweepOptions options_from_args(const json& args, const fs::path& where) {
   return o;
 }
 
-SweepRow planned_row(const Plan& p, bool refine, std::size_t group, std::size_t point, double mu) {
+SweepRow planned_row(const Plan& p, bool refine, std::size_t group, std::size_t point,
+                     std::optional<double> mu) {
   SweepRow row;
   row.refine = refine;
   row.group = group;
@@ -205,8 +220,8 @@ void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& row
       [&](std::size_t i) {
         SweepRow row = rows[i];
         Scenario s = p.groups[row.group];
-        s.mujoco.mu = row.mu;
-        run_row(row, s, p.tol);
+        if (row.mu) s.mujoco.mu = *row.mu;
+        run_row(row, s);
         return row_json(row, p.keys).dump();
       },
       [&](const JobOutcome& o) {
@@ -215,7 +230,7 @@ void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& row
           if (!o.ok) throw std::runtime_error(o.text);
           row = row_from_json(json::parse(o.text), p.keys);
         } catch (const std::exception& e) {
-          row.status = SweepStatus::error;
+          row.status = Status::error;
           row.failure = e.what();
         }
         store.append(row);
@@ -240,7 +255,7 @@ std::vector<Critical> grid_criticals(const Plan& p, const std::vector<SweepRow>&
   std::vector<std::vector<std::pair<double, bool>>> mu_pass(p.grid.groups());
   for (const SweepRow& r : rows) {
     if (r.refine) continue;
-    mu_pass[r.group].push_back({r.mu, r.passes()});
+    mu_pass[r.group].push_back({*r.mu, r.passes()});
     if (!c[r.group].mu_req) c[r.group].mu_req = r.mu_req;
     if (!c[r.group].mu_phys) c[r.group].mu_phys = r.mu_phys;
   }
@@ -382,7 +397,7 @@ std::vector<SweepSeries> series(const Plan& p, const std::vector<SweepRow>& rows
     SweepSeries s;
     s.title = group_title(p, g);
     for (const SweepRow* r : rs) {
-      s.mu.push_back(r->mu);
+      s.mu.push_back(*r->mu);
       s.passes.push_back(r->passes());
       s.rms_pos.push_back(r->rms_pos);
       s.peak_slip_lat.push_back(r->peak_slip_lat);
@@ -419,7 +434,7 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
     return rows;
   };
   std::vector<Critical> criticals;
-  if (!p.shard) {
+  if (!p.shard && !p.paper) {
     criticals = grid_criticals(p, sorted_rows());
     report.ran += refine(p, store, criticals, progress, tty);
   }
@@ -430,10 +445,13 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
   ordered_json results;
   results["scenario"] = p.name;
   results["arguments"] = p.args;
+  std::optional<Basin> basin;
+  if (!p.shard && has_basin(p.grid)) basin = make_basin(p.grid, rows);
   if (p.shard)
     results["shard"] = p.shard->text();
-  else
+  else if (!p.paper)
     results["critical"] = critical_json(p, criticals);
+  if (basin) results["basin"] = basin_json(*basin);
   results["rows"] = ordered_json::array();
   for (const SweepRow& r : rows) results["rows"].push_back(row_json(r, p.keys));
   store.write_file("results.csv", rows_csv(rows, p.keys));
@@ -444,14 +462,22 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
                      " rows; mu* comes from `skidpad merge` over every shard's directory\n";
     return report;
   }
-  const std::vector<SweepSeries> s = series(p, rows, criticals);
-  store.write_file("sweep.gp", sweep_figure_script(s, p.tol, "sweep.png"));
-  store.write_file("slip.gp", slip_figure_script(s, "slip.png"));
-  report.files.insert(report.files.end(), {"sweep.gp", "slip.gp"});
-  for (const char* figure : {"sweep", "slip"})
-    if (run_gnuplot(p.out, std::string(figure) + ".gp"))
-      report.files.push_back(std::string(figure) + ".png");
-  report.summary = summary_table(p, criticals);
+  std::vector<std::string> figures;
+  if (!p.paper) {  // against friction
+    const std::vector<SweepSeries> s = series(p, rows, criticals);
+    store.write_file("sweep.gp", sweep_figure_script(s, p.tol, "sweep.png"));
+    store.write_file("slip.gp", slip_figure_script(s, "slip.png"));
+    figures = {"sweep", "slip"};
+    if (!basin) report.summary = summary_table(p, criticals);  // a basin has one group a start
+  }
+  if (basin) {
+    store.write_file("basin.gp", basin_figure_script(*basin, "basin.png"));
+    figures.push_back("basin");
+    report.summary += basin_summary(*basin);
+  }
+  for (const std::string& f : figures) report.files.push_back(f + ".gp");
+  for (const std::string& f : figures)
+    if (run_gnuplot(p.out, f + ".gp")) report.files.push_back(f + ".png");
   return report;
 }
 

@@ -66,22 +66,17 @@ std::vector<std::string> parse_range(const std::vector<std::string>& parts,
   if (!(*start < *stop))
     throw InputError(bad + "start must be below stop (" + parts[0] + " >= " + parts[1] + ")");
   std::vector<std::string> values;
-  for (std::size_t i = 0; i < count; ++i) {
-    const double x = i + 1 == count ? *stop
-                                    : *start + (*stop - *start) * static_cast<double>(i) /
-                                                   static_cast<double>(count - 1);
-    values.push_back(number_text(x));
-  }
+  const double within = 1e-12 * std::max(std::abs(*start), std::abs(*stop));
+  values.push_back(number_text(*start));  // the ends as written
+  for (std::size_t i = 1; i + 1 < count; ++i)
+    values.push_back(decimal_text(
+        *start + static_cast<double>(i) * (*stop - *start) / static_cast<double>(count - 1),
+        within));
+  values.push_back(number_text(*stop));
   return values;
 }
 
 }  // namespace
-
-std::string number_text(double x) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, res.ptr);
-}
 
 std::vector<std::string> parse_value_list(const std::string& spec, const std::string& what) {
   const std::string bad = what + " " + spec + ": ";
@@ -131,7 +126,9 @@ SweepAxis parse_vary(const std::string& item) {
   if (axis.key == "controller.type")
     throw InputError("--vary controller.type: give the controllers with --controller");
   if (axis.key == "simulation.plant")
-    throw InputError("--vary simulation.plant: a sweep always runs the MuJoCo plant");
+    throw InputError("--vary simulation.plant: give the plant with --plant");
+  if (axis.key == "metrics.tol_lost")
+    throw InputError("--vary metrics.tol_lost: give the tolerance with --tol");
   axis.values = parse_value_list(item.substr(eq + 1), "--vary " + axis.key);
   return axis;
 }
@@ -174,12 +171,19 @@ SweepGrid::SweepGrid(std::vector<double> mu, std::vector<SweepAxis> axes)
   for (const SweepAxis& a : axes_) groups_ *= a.values.size();
 }
 
-std::vector<std::string> SweepGrid::values(std::size_t group) const {
-  std::vector<std::string> v;
+std::vector<std::size_t> SweepGrid::indices(std::size_t group) const {
+  std::vector<std::size_t> i;
   for (const SweepAxis& a : axes_) {
-    v.push_back(a.values[group % a.values.size()]);
+    i.push_back(group % a.values.size());
     group /= a.values.size();
   }
+  return i;
+}
+
+std::vector<std::string> SweepGrid::values(std::size_t group) const {
+  const std::vector<std::size_t> i = indices(group);
+  std::vector<std::string> v;
+  for (std::size_t a = 0; a < axes_.size(); ++a) v.push_back(axes_[a].values[i[a]]);
   return v;
 }
 

@@ -1,6 +1,8 @@
 #include "skidpad/study/sweep_plot.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
 #include <set>
 #include <sstream>
 
@@ -52,11 +54,28 @@ void mu_req_marks(std::ostream& gp, const std::vector<SweepSeries>& series) {
   }
 }
 
-void header(std::ostream& gp, const std::string& png, int width, int height) {
+void terminal(std::ostream& gp, const std::string& png, int width, int height) {
   gp << "# skidpad sweep figure: edit and run `gnuplot <this file>` in this directory.\n"
      << "set terminal pngcairo size " << width << "," << height << " font 'Sans,10' noenhanced\n"
-     << "set output " << quote(png) << "\n"
-     << "set grid\nset key top right\nset xlabel 'wheel-ground friction mu [-]'\n";
+     << "set output " << quote(png) << "\n";
+}
+
+void header(std::ostream& gp, const std::string& png, int width, int height) {
+  terminal(gp, png, width, height);
+  gp << "set grid\nset key top right\nset xlabel 'wheel-ground friction mu [-]'\n";
+}
+
+// Fill colours of the statuses other than ok (Okabe-Ito), in Status order from lost_tracking.
+const char* const basin_colours[] = {"#e69f00", "#cc79a7", "#d55e00", "#555555"};
+
+// "set xtics ('-1.2' 0, '-0.6' 2, ...)": the values as given at their cell indices, at most
+// about ten labelled.
+std::string tics(const char* axis, const std::vector<std::string>& values) {
+  const std::size_t every = (values.size() + 9) / 10;
+  std::string t = std::string("set ") + axis + "tics (";
+  for (std::size_t i = 0; i < values.size(); i += every)
+    t += (i ? ", " : "") + quote(values[i]) + " " + std::to_string(i);
+  return t + ")\n";
 }
 
 void plot(std::ostream& gp, const std::vector<SweepSeries>& series, int column) {
@@ -105,6 +124,70 @@ std::string slip_figure_script(const std::vector<SweepSeries>& series, const std
   plot(gp, series, 3);
   gp << "set title 'wheel slip ratio'\nset ylabel 'peak |slip ratio| [-]'\n";
   plot(gp, series, 4);
+  gp << "unset multiplot\n";
+  return gp.str();
+}
+
+std::string basin_figure_script(const Basin& basin, const std::string& png) {
+  const std::size_t rows = (basin.panels.size() + basin.columns - 1) / basin.columns;
+  double t_max = 0.0;  // the colour box spans the slowest convergence
+  for (const BasinPanel& p : basin.panels)
+    for (const BasinCell& c : p.cells)
+      if (c.status == Status::ok && c.convergence_time)
+        t_max = std::max(t_max, *c.convergence_time);
+  std::ostringstream gp;
+  // In pixels: panels of about 330 x 300 with their labels and colour boxes around them.
+  const int columns = static_cast<int>(basin.columns), width = 70 + 470 * columns - 10,
+            height = 150 + 390 * static_cast<int>(rows);
+  const auto screen = [](int px, int of) { return number_text(static_cast<double>(px) / of); };
+  terminal(gp, png, width, height);
+  // Per panel: $ok<i> holds x, y, convergence time; $not<i> x, y, colour.
+  for (std::size_t i = 0; i < basin.panels.size(); ++i) {
+    std::ostringstream ok, other;
+    for (const BasinCell& c : basin.panels[i].cells) {
+      if (c.status == Status::ok)
+        ok << c.x << ' ' << c.y << ' ' << value(c.convergence_time) << '\n';
+      else
+        other << c.x << ' ' << c.y << ' '
+              << std::stoul(basin_colours[static_cast<int>(c.status) - 1] + 1, nullptr, 16)
+              << '\n';
+    }
+    gp << "$ok" << i << " << EOD\n" << ok.str() << "EOD\n"
+       << "$not" << i << " << EOD\n" << other.str() << "EOD\n";
+  }
+  // Room below the panels for one key, drawn by the first panel.
+  gp << "set multiplot layout " << rows << "," << basin.columns << " margins "
+     << screen(70, width) << "," << screen(width - 130, width) << "," << screen(110, height) << ","
+     << screen(height - 80, height) << " spacing " << screen(150, width) << ","
+     << screen(90, height) << " title "
+     << quote("basin of attraction: a cell per start, green converges (darker: later), "
+              "other colours say why not")
+     << "\n"
+     << "set xlabel " << quote(basin.x.key) << "\nset ylabel " << quote(basin.y.key) << "\n"
+     << tics("x", basin.x.values) << tics("y", basin.y.values)
+     << "set xrange [-0.5:" << basin.x.values.size() - 0.5 << "]\n"
+     << "set yrange [-0.5:" << basin.y.values.size() - 0.5 << "]\n"
+     << "set style fill solid 1.0 noborder\n"
+     << "set palette defined (0 '#c7e9c0', 1 '#00441b')\n"
+     << "set cbrange [0:" << number_text(t_max > 0.0 ? t_max : 1.0) << "]\n"
+     << "set cblabel 'convergence time [s]'\n"
+     << "set key at screen 0.5, screen 0.01 center bottom horizontal maxcols 5 width 2 samplen 1\n";
+  for (std::size_t i = 0; i < basin.panels.size(); ++i) {
+    const BasinPanel& p = basin.panels[i];
+    gp << "set title " << quote(p.title()) << "\nplot ";
+    const bool any_ok = p.converging() > 0, any_other = p.converging() < p.cells.size();
+    if (any_ok)
+      gp << "$ok" << i << " using 1:2:(0.5):(0.5):3 with boxxy fc palette notitle, \\\n     ";
+    if (any_other)
+      gp << "$not" << i
+         << " using 1:2:(0.5):(0.5):3 with boxxy fc rgb variable notitle, \\\n     ";
+    gp << "keyentry with boxes fc rgb '#41ab5d' title 'ok'";
+    for (int s = 0; s < 4; ++s)
+      gp << ", \\\n     keyentry with boxes fc rgb '" << basin_colours[s] << "' title "
+         << quote(status_name(static_cast<Status>(s + 1)));
+    gp << "\n";
+    if (i == 0) gp << "unset key\n";
+  }
   gp << "unset multiplot\n";
   return gp.str();
 }

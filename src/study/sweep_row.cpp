@@ -32,8 +32,6 @@ const std::pair<const char*, Metric> metric_columns[] = {
     {"mu_phys", &SweepRow::mu_phys},
 };
 
-const char* const status_names[] = {"ok", "lost_tracking", "tipped_over", "diverged", "error"};
-
 // Absent unless finite: a row holds what its files can hold.
 std::optional<double> finite(double x) {
   return std::isfinite(x) ? std::optional<double>(x) : std::nullopt;
@@ -59,36 +57,22 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-std::string message(const char* what, double value, const char* unit) {
-  return std::string(what) + " " + number_text(value) + unit;
-}
-
 }  // namespace
-
-std::string status_name(SweepStatus s) { return status_names[static_cast<int>(s)]; }
-
-SweepStatus status_from_name(const std::string& name) {
-  for (int i = 0; i < 5; ++i)
-    if (name == status_names[i]) return static_cast<SweepStatus>(i);
-  throw std::invalid_argument("unknown status '" + name + "'");
-}
 
 bool SweepRow::operator<(const SweepRow& o) const {
   if (refine != o.refine) return !refine;
   return refine ? std::tie(group, point) < std::tie(o.group, o.point) : point < o.point;
 }
 
-void classify(SweepRow& row, const RunResult& run, const Scenario& scenario, double tol) {
+void fill_row(SweepRow& row, const RunResult& run, const Scenario& scenario) {
   row.mu_req = finite(run.mu_req);
   if (run.mu_phys) row.mu_phys = finite(*run.mu_phys);
-  if (run.status == RunStatus::diverged) {
-    row.status = SweepStatus::diverged;
-    row.failure = run.failure;
-    return;
-  }
   MetricsConfig config = scenario.metrics;
-  config.tol_pos = tol;
+  config.tol_pos = config.tol_lost;  // the convergence time into the ball tracking is judged by
   const Metrics m = compute_metrics(run, config, scenario.controller.te);
+  row.status = m.verdict.status;
+  row.failure = m.verdict.reason;
+  if (row.status == Status::diverged) return;
   row.rms_pos = finite(m.position.rms_settled);
   row.max_pos = finite(m.position.max_settled);
   const ErrorStats& theta = m.errors.at("theta_err_rad");
@@ -101,42 +85,16 @@ void classify(SweepRow& row, const RunResult& run, const Scenario& scenario, dou
   const auto left = plant_metric(m, "peak_slip_ratio_left"),
              right = plant_metric(m, "peak_slip_ratio_right");
   if (left && right) row.peak_slip_ratio = std::max(*left, *right);
-
-  const std::vector<double> t = run.log.column("t_s"), tilt = run.log.column("tilt_rad");
-  std::optional<std::size_t> tipped;
-  if (!tilt.empty()) {
-    row.max_tilt = finite(*std::max_element(tilt.begin(), tilt.end()));
-    for (std::size_t k = 0; k < tilt.size() && !tipped; ++k)
-      if (tilt[k] > tipping_tilt) tipped = k;
-  }
-  if (tipped) {
-    row.status = SweepStatus::tipped_over;
-    row.failure = message("chassis tilted", tilt[*tipped], " rad from vertical") +
-                  " at t = " + number_text(t[*tipped]) + " s";
-  } else if (!m.convergence_time) {
-    row.status = SweepStatus::lost_tracking;
-    row.failure = "never entered and stayed in the tolerance ball (" + number_text(tol) + " m, " +
-                  number_text(scenario.metrics.tol_theta) + " rad)";
-  } else if (!(m.position.rms_settled < tol)) {
-    row.status = SweepStatus::lost_tracking;
-    row.failure = message("RMS position error after settling", m.position.rms_settled, " m") +
-                  " >= tol " + number_text(tol) + " m";
-  } else {
-    row.status = SweepStatus::ok;
-  }
+  const std::vector<double> tilt = run.log.column("tilt_rad");
+  if (!tilt.empty()) row.max_tilt = finite(*std::max_element(tilt.begin(), tilt.end()));
 }
 
-void run_row(SweepRow& row, const Scenario& scenario, double tol) {
-  const auto fail = [&row](SweepStatus status, const std::exception& e) {
-    row.status = status;
-    row.failure = e.what();
-  };
+void run_row(SweepRow& row, const Scenario& scenario) {
   try {
-    classify(row, simulate(scenario), scenario, tol);
-  } catch (const InputError& e) {  // a set-up the parent's checks did not catch
-    fail(SweepStatus::error, e);
-  } catch (const std::exception& e) {
-    fail(SweepStatus::error, e);
+    fill_row(row, simulate(scenario), scenario);
+  } catch (const std::exception& e) {  // a set-up the parent's checks did not catch
+    row.status = Status::error;
+    row.failure = e.what();
   }
 }
 
@@ -145,7 +103,7 @@ ordered_json row_json(const SweepRow& row, const std::vector<std::string>& keys)
   j["kind"] = row.refine ? "refine" : "grid";
   j["group"] = row.group;
   j["point"] = row.point;
-  j["mu"] = row.mu;
+  j["mu"] = row.mu ? ordered_json(*row.mu) : ordered_json(nullptr);
   j["controller"] = row.controller;
   for (std::size_t i = 0; i < keys.size(); ++i) j[keys[i]] = value_json(row.values.at(i));
   j["status"] = status_name(row.status);
@@ -165,7 +123,7 @@ SweepRow row_from_json(const nlohmann::json& j, const std::vector<std::string>& 
     row.refine = kind == "refine";
     row.group = j.at("group").get<std::size_t>();
     row.point = j.at("point").get<std::size_t>();
-    row.mu = j.at("mu").get<double>();
+    if (!j.at("mu").is_null()) row.mu = j.at("mu").get<double>();
     row.controller = j.at("controller").get<std::string>();
     for (const std::string& k : keys) {
       const nlohmann::json& v = j.at(k);
@@ -191,7 +149,8 @@ std::string rows_csv(const std::vector<SweepRow>& rows, const std::vector<std::s
   out += ",failure\n";
   for (const SweepRow& row : rows) {
     out += row.refine ? "refine," : "grid,";
-    out += std::to_string(row.group) + "," + std::to_string(row.point) + "," + number_text(row.mu) +
+    out += std::to_string(row.group) + "," + std::to_string(row.point) + "," +
+           (row.mu ? number_text(*row.mu) : "") +
            "," + csv_field(row.controller);
     for (const std::string& v : row.values) out += "," + csv_field(v);
     out += "," + status_name(row.status);

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const own_files[] = {"sweep.json", "rows.jsonl", "results.csv", "results.json",
-                                 "sweep.gp",   "sweep.png",  "slip.gp",     "slip.png"};
+                                 "sweep.gp",   "sweep.png",  "slip.gp",     "slip.png",
+                                 "basin.gp",   "basin.png"};
 
 std::string slurp(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "skidpad/app/run.hpp"
+#include "skidpad/app/run_status.hpp"
 #include "skidpad/app/scenario.hpp"
 
 namespace skidpad {
@@ -18,7 +19,7 @@ struct ErrorStats {
 };
 
 struct Metrics {
-  std::string status;                  // "ok" or "diverged"
+  Verdict verdict;                     // the run's status and why (app/run_status.hpp)
   double duration = 0.0;               // simulated time logged [s]
   std::map<std::string, ErrorStats> errors;  // per error column (x_err_m, ...)
   ErrorStats position;                 // |(x~, y~)|, error of M [m]
@@ -79,10 +80,11 @@ class MetricsAccumulator final : public LogSink {
   std::unique_ptr<State> state_;
 };
 
-// The same metrics from a log in memory.
+// The same metrics from a log in memory. Both give the run's verdict too (app/run_status.hpp,
+// with the RMS position error after settling).
 Metrics compute_metrics(const RunResult& run, const MetricsConfig& config, double te);
 
-// metrics.json's text: the metrics, the scenario's name, controller and failure if any.
+// metrics.json's text: the metrics, the scenario's name, controller, status and why.
 std::string metrics_json(const Metrics& m, const RunOutcome& run, const Scenario& scenario);
 
 }  // namespace skidpad

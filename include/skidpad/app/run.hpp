@@ -13,12 +13,14 @@
 
 namespace skidpad {
 
+// How the simulation ended: at its duration, or stopped because the state became non-finite
+// or ran away (app/run_status.hpp classifies the run from there).
 enum class RunStatus { ok, diverged };
 
 // How a run ended, without its log.
 struct RunOutcome {
   RunStatus status = RunStatus::ok;
-  std::string failure;        // for diverged: which variable became non-finite, and when
+  std::string failure;        // for diverged: what became non-finite or ran away, and when
   std::string controller;     // the controller's name
   double mu_req = 0.0;        // max |a| of M_r / g: the least friction the path needs [-]
   // The least friction for the reference's wheel forces (core/friction_limit.hpp), on plants
@@ -38,8 +40,9 @@ struct RunHooks {
 
 std::unique_ptr<Plant> make_plant(const Scenario& scenario);
 
-// Runs the scenario to its duration, or until the state becomes non-finite (diverged),
-// giving each logged sample to `sink` as it is made (nothing of the log is kept here).
+// Runs the scenario to its duration, or until the state becomes non-finite or runs away
+// (metrics.runaway_pos, runaway_speed): diverged; each logged sample goes to `sink` as it is
+// made (nothing of the log is kept here).
 RunOutcome simulate(const Scenario& scenario, LogSink& sink, const RunHooks& hooks = {});
 
 // The same run with its log kept in memory.

@@ -29,6 +29,12 @@ struct MetricsConfig {
   double settle_time = 10.0;  // errors "after settling" are taken from this time on [s]
   double tol_pos = 0.01;      // tolerance ball on the position error of M [m]
   double tol_theta = 0.01;    // and on the heading error [rad]
+  // The run's status (app/run_status.hpp): tracking is lost when the position error never
+  // enters and stays within tol_lost (with tol_theta), or its RMS after settling is >= tol_lost.
+  double tol_lost = 0.05;         // [m]
+  // A run whose position error of M or speed of N passes these has run away: diverged.
+  double runaway_pos = 1000.0;    // [m]
+  double runaway_speed = 20.0;    // [m/s]
 };
 
 struct Scenario {

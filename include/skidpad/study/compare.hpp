@@ -28,8 +28,7 @@ struct CompareOptions {
 struct CompareRow {
   std::string controller;  // its type, also the name of its run directory
   bool has_w_tilde = true;  // false for velocity-level laws (kanayama), which have no w~
-  std::string failure;      // for a diverged run: what and when
-  Metrics metrics;
+  Metrics metrics;          // with the run's status and why (metrics.verdict)
 };
 
 struct CompareReport {
@@ -47,12 +46,13 @@ struct CompareWriteError : std::runtime_error {
 // before anything runs), runs them one after the other and writes the directory. Throws
 // InputError for an unknown or repeated controller, a bad scenario or one that ends before
 // metrics.settle_time, and CompareWriteError.
-// A diverged run is a row with status "diverged", not an error.
+// A run that is not ok (app/run_status.hpp: lost_tracking, tipped_over, diverged) is a row
+// saying so, not an error.
 CompareReport run_compare(const CompareOptions& options);
 
 // compare.md: a title line naming the scenario, plant, te and settling time, then one row a
-// controller: status, RMS and max position error and max |theta~| after settling,
-// convergence time, after settling the total variation per second and the power above
+// controller: status (in bold when not ok, with a line below the table saying why), RMS and
+// max position error and max |theta~| after settling, convergence time, after settling the total variation per second and the power above
 // hf_cutoff of w~ (both channels summed) and of the wheel torques (both wheels summed), and
 // the energy.
 // A column no row has (the torques on the paper plant) is left out; other absent figures

@@ -1,6 +1,7 @@
 #pragma once
-// Friction-sensitivity sweeps. Every combination of the frictions (--mu), the controllers
-// and the other varied keys runs on the MuJoCo plant in its own worker process; each
+// Friction-sensitivity sweeps and basin-of-attraction maps. Every combination of the
+// frictions (--mu; none on the paper plant), the controllers and the other varied keys runs
+// on the MuJoCo (or the paper) plant in its own worker process; each
 // finished run is one row (study/sweep_row.hpp). A sweep directory resumes where it stopped
 // (study/sweep_store.hpp); a sharded sweep runs one deterministic slice of the grid and
 // `merge_sweeps` joins the slices. Per group (a controller and the other varied values) the
@@ -8,7 +9,9 @@
 // (study/sweep_critical.hpp); shards skip that step and the merge performs it.
 //
 // Files in the directory: sweep.json, rows.jsonl, results.csv, results.json, and for a
-// whole sweep sweep.gp/sweep.png and slip.gp/slip.png. results.* depend only on the
+// whole sweep on MuJoCo sweep.gp/sweep.png and slip.gp/slip.png; a whole sweep varying two
+// keys or more also draws the basin map basin.gp/basin.png (study/sweep_plot.hpp) and gives
+// each controller's share of converging starts in results.json. results.* depend only on the
 // arguments: equal whatever --jobs is, and whether or not the sweep was interrupted.
 
 #include <filesystem>
@@ -17,18 +20,22 @@
 #include <string>
 #include <vector>
 
+#include "skidpad/app/scenario.hpp"
+
 namespace skidpad {
 
 // The sweep's arguments, as the command line gives them.
 struct SweepOptions {
   std::filesystem::path scenario;        // scenario file (TOML)
-  std::string mu;                        // frictions: start:stop:count or a comma list [-]
+  PlantKind plant = PlantKind::mujoco;   // the paper plant takes no frictions
+  std::string mu;                        // frictions: start:stop:count or a comma list [-];
+                                         // required on MuJoCo, refused on the paper plant
   std::vector<std::string> controllers;  // controller types; empty: the scenario's
   std::vector<std::string> vary;         // "section.key=LIST", one axis each
   std::vector<std::string> sets;         // "section.key=value", applied to every run
   std::optional<std::string> shard;      // "K/N"; unset: from Slurm's array variables, if any
-  double tol = 0.05;                     // tracking tolerance: RMS position error after
-                                         // settling, and the convergence ball [m]
+  std::optional<double> tol;             // metrics.tol_lost of every run (the tolerance of
+                                         // app/run_status.hpp); unset: the scenario's [m]
   double mu_precision = 0.005;           // bisection stops when mu* is known this closely [-]
   unsigned jobs = 0;                     // worker processes at once; 0: every available core
   std::filesystem::path out;             // empty: sweeps/<scenario name>

@@ -7,13 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "skidpad/app/number_text.hpp"
+
 namespace skidpad {
 
-// A number in shortest round-trip form ("0.1", "30", "0.06083333333333333").
-std::string number_text(double x);
-
 // A list of values, each a TOML literal as `--set` takes it: "start:stop:count" (count >= 2
-// numbers from start to stop, both included, start < stop) or a comma list "a,b,c" of
+// numbers from start to stop, both included, start < stop: start + i (stop - start) /
+// (count - 1), each written as the shortest decimal within 1e-12 max(|start|, |stop|) of it,
+// so 0:0.6:3 gives 0.3, not 0.30000000000000004) or a comma list "a,b,c" of
 // distinct items, where commas inside [], {} or quotes belong to the item (so arrays and
 // tables such as mujoco.patches can be listed). Numbers come back in shortest round-trip
 // form ("30.0" -> "30"). `what`
@@ -31,7 +32,8 @@ struct SweepAxis {
 };
 
 // --vary "section.key=LIST": the key must be a scenario key (a suggestion otherwise) and not
-// one the sweep sets itself (mujoco.mu, controller.type, simulation.plant). Throws InputError.
+// one the sweep sets itself (mujoco.mu, controller.type, simulation.plant, metrics.tol_lost).
+// Throws InputError.
 SweepAxis parse_vary(const std::string& item);
 
 // The k-th of n deterministic slices of a grid: the points whose index i has i % n == k - 1.
@@ -49,24 +51,32 @@ Shard parse_shard(const std::string& spec);
 std::optional<Shard> shard_from_slurm(const char* id, const char* min, const char* count);
 
 // Points are numbered with the friction fastest: point = group * mu.size() + m, and groups
-// (the points that differ only in mu) with the first other axis fastest.
+// (the points that differ only in mu) with the first other axis fastest. Without frictions
+// (the paper plant) a group is one point.
 class SweepGrid {
  public:
-  // mu: frictions in the order given [-]; axes: the other axes (the controller first).
+  // mu: frictions in the order given, or none [-]; axes: the other axes (the controller first).
   SweepGrid(std::vector<double> mu, std::vector<SweepAxis> axes);
 
   const std::vector<double>& mu() const { return mu_; }
-  std::size_t size() const { return mu_.size() * groups(); }
+  std::size_t size() const { return per_group() * groups(); }
   std::size_t groups() const { return groups_; }
 
-  std::size_t group_of(std::size_t point) const { return point / mu_.size(); }
-  double mu_of(std::size_t point) const { return mu_[point % mu_.size()]; }
-  // The group's value on each other axis, in axis order.
+  std::size_t group_of(std::size_t point) const { return point / per_group(); }
+  std::optional<double> mu_of(std::size_t point) const {
+    if (mu_.empty()) return std::nullopt;
+    return mu_[point % mu_.size()];
+  }
+  // The group's index into each other axis' values, and those values, in axis order.
+  std::vector<std::size_t> indices(std::size_t group) const;
   std::vector<std::string> values(std::size_t group) const;
+  const std::vector<SweepAxis>& axes() const { return axes_; }
   // The points of a shard, ascending.
   std::vector<std::size_t> points(const Shard& shard) const;
 
  private:
+  std::size_t per_group() const { return mu_.empty() ? 1 : mu_.size(); }
+
   std::vector<double> mu_;
   std::vector<SweepAxis> axes_;
   std::size_t groups_ = 1;

@@ -1,11 +1,13 @@
 #pragma once
 // A sweep's figures as gnuplot scripts that carry their data (run them with app/figure's
 // run_gnuplot): sweep.png, tracking error against friction per group with mu_req and each
-// mu* marked; slip.png, peak slip against friction.
+// mu* marked; slip.png, peak slip against friction; basin.png, the basin-of-attraction map.
 
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "skidpad/study/sweep_basin.hpp"
 
 namespace skidpad {
 
@@ -27,5 +29,10 @@ std::string sweep_figure_script(const std::vector<SweepSeries>& series, double t
                                 const std::string& png);
 // Two panels: peak lateral slip of N and peak wheel slip ratio against mu, mu_req marked.
 std::string slip_figure_script(const std::vector<SweepSeries>& series, const std::string& png);
+
+// One panel a controller (columns) and friction or further key (rows): a cell per start,
+// coloured by status, the converging (ok) ones shaded by convergence time (darker: slower,
+// the colour box), the axes ticked with the values as given.
+std::string basin_figure_script(const Basin& basin, const std::string& png);
 
 }  // namespace skidpad

@@ -9,36 +9,21 @@
 #include <vector>
 
 #include "skidpad/app/run.hpp"
+#include "skidpad/app/run_status.hpp"
 #include "skidpad/app/scenario.hpp"
 
 namespace skidpad {
-
-// A run's outcome, first match wins:
-//  error          the run could not be carried out (an exception, or the worker process died)
-//  diverged       the state became non-finite, or MuJoCo reported a bad state
-//  tipped_over    the chassis' z axis left vertical by more than tipping_tilt at some sample
-//                 (the MuJoCo plant's tilt_rad column)
-//  lost_tracking  the position error of M never entered and stayed in the ball of radius
-//                 tol (and heading error metrics.tol_theta), or its RMS after
-//                 metrics.settle_time is >= tol
-//  ok             otherwise
-enum class SweepStatus { ok, lost_tracking, tipped_over, diverged, error };
-
-constexpr double tipping_tilt = 0.7853981633974483;  // pi/4 [rad]
-
-std::string status_name(SweepStatus s);
-SweepStatus status_from_name(const std::string& name);  // throws std::invalid_argument
 
 struct SweepRow {
   // Which run.
   bool refine = false;    // a bisection run for mu* (else a grid point)
   std::size_t group = 0;  // the grid's group (controller and other values)
   std::size_t point = 0;  // grid: the point's index; refine: the bisection step, from 1
-  double mu = 0.0;        // wheel-ground sliding friction [-]
+  std::optional<double> mu;  // wheel-ground sliding friction [-]; none on the paper plant
   std::string controller;
   std::vector<std::string> values;  // of the other varied keys, in axis order (TOML literals)
-  // What became of it; metrics are absent for error and diverged rows.
-  SweepStatus status = SweepStatus::error;
+  // What became of it (app/run_status.hpp); metrics are absent for error and diverged rows.
+  Status status = Status::error;
   std::string failure;                         // why, for every status but ok
   std::optional<double> rms_pos, max_pos;      // |(x~, y~)| after settling [m]
   std::optional<double> rms_theta, max_theta;  // |theta~| after settling [rad]
@@ -54,14 +39,14 @@ struct SweepRow {
   // Sorting key: grid rows by point, then refine rows by group and step.
   bool operator<(const SweepRow& o) const;
   // Ran to the end and tracked within the tolerance: counts for mu*.
-  bool passes() const { return status == SweepStatus::ok; }
+  bool passes() const { return status == Status::ok; }
 };
 
-// Runs `scenario` and fills the row's outcome; tol: tracking tolerance [m]. Exceptions from
-// the run become an error or diverged row.
-void run_row(SweepRow& row, const Scenario& scenario, double tol);
-// The outcome of a finished run.
-void classify(SweepRow& row, const RunResult& run, const Scenario& scenario, double tol);
+// Runs `scenario` and fills the row's outcome. Exceptions from the run become an error row.
+void run_row(SweepRow& row, const Scenario& scenario);
+// The outcome of a finished run: its status by the scenario's metrics.tol_lost, and the
+// convergence time into that ball.
+void fill_row(SweepRow& row, const RunResult& run, const Scenario& scenario);
 
 // keys: the other varied keys, naming `values`. Objects are flat, in column order, with
 // numbers where a value parses as one and null for absent metrics.

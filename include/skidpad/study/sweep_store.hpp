@@ -2,7 +2,8 @@
 // A sweep's directory, which makes a sweep resumable:
 //   sweep.json   the sweep's arguments, canonical (written first, compared on every start)
 //   rows.jsonl   one finished run a line, appended and flushed as each run ends
-//   results.csv, results.json, sweep.gp, sweep.png, slip.gp, slip.png   the final files
+//   results.csv, results.json, sweep.gp, sweep.png, slip.gp, slip.png, basin.gp, basin.png
+//                the final files
 // Opening a directory that holds the same sweep resumes it; one holding another sweep, or
 // other files, is refused unless `force`, and then only the sweep's own files are replaced.
 

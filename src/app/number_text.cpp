@@ -1,0 +1,25 @@
+#include "skidpad/app/number_text.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace skidpad {
+
+std::string number_text(double x) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+std::string decimal_text(double x, double within) {
+  char buf[400];
+  for (int decimals = 0; decimals <= 20; ++decimals) {  // fewest digits after the point first
+    const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, decimals);
+    const double y = std::strtod(std::string(buf, res.ptr).c_str(), nullptr);
+    if (std::abs(y - x) <= within) return number_text(y + 0.0);  // + 0.0: no "-0"
+  }
+  return number_text(x);
+}
+
+}  // namespace skidpad
