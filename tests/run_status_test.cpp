@@ -23,19 +23,37 @@ TEST(RunStatus, NamesRoundTrip) {
 }
 
 // The paper circle from its own start converges (into 1 cm by 10 s); with a tolerance far
-// below its steady error (0.5 mm RMS) the same run is lost, and above it ok.
+// below its steady error (0.5 mm RMS) the same run is lost.
 TEST(RunStatus, TheToleranceDecidesLostTracking) {
-  const RunResult run = simulate(load_scenario(paper_circle, {}));
-  MetricsConfig config = load_scenario(paper_circle, {}).metrics;
-  const Metrics m = compute_metrics(run, config, 0.01);
+  const Scenario s = load_scenario(paper_circle, {});
+  const RunResult run = simulate(s);
+  MetricsConfig config = s.metrics;
+  const Metrics m = compute_metrics(run, config, s.controller.te);
   EXPECT_EQ(m.verdict.status, Status::ok) << m.verdict.reason;
   EXPECT_TRUE(m.verdict.reason.empty());
   config.tol_lost = 1e-5;
-  const Verdict tight = classify(run, m.position.rms_settled, config);
+  const Verdict tight = compute_metrics(run, config, s.controller.te).verdict;
   EXPECT_EQ(tight.status, Status::lost_tracking);
   EXPECT_NE(tight.reason.find("never entered and stayed"), std::string::npos) << tight.reason;
-  config.tol_lost = 0.05;
-  EXPECT_EQ(classify(run, 0.06, config).status, Status::lost_tracking);  // RMS after settling
+}
+
+TEST(RunStatus, RulesInOrder) {
+  const MetricsConfig config;  // tol_lost 0.05 m, tol_theta 0.01 rad
+  StatusTracker inside(config);
+  inside.add(0.0, 0.01, 0.001, std::nullopt);
+  EXPECT_EQ(inside.verdict(RunOutcome{}, 0.01).status, Status::ok);
+  const Verdict rms = inside.verdict(RunOutcome{}, 0.06);  // ends inside, RMS too large
+  EXPECT_EQ(rms.status, Status::lost_tracking);
+  EXPECT_NE(rms.reason.find("RMS position error after settling 0.06 m"), std::string::npos);
+  StatusTracker tipped(config);
+  tipped.add(1.5, 0.01, 0.001, 1.2);
+  tipped.add(1.6, 0.01, 0.001, 0.1);
+  EXPECT_EQ(tipped.verdict(RunOutcome{}, 0.0).reason,
+            "chassis tilted 1.2 rad from vertical at t = 1.5 s");
+  RunOutcome stopped;
+  stopped.status = RunStatus::diverged;
+  stopped.failure = "ran away";
+  EXPECT_EQ(tipped.verdict(stopped, 0.0).status, Status::diverged);
 }
 
 TEST(RunStatus, RunawayIsBeyondEitherBound) {
