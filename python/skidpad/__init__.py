@@ -234,15 +234,18 @@ def _list(value):
     return [value] if isinstance(value, str) else list(value)
 
 
-def sweep(scenario, mu, controller=None, vary=None, set=None, jobs=None, out=None, shard=None,
-          tol=0.05, mu_precision=0.005, force=False, progress=False):
-    """`skidpad sweep` on the MuJoCo plant: scenario a path; mu "start:stop:count" or
-    "a,b,c" (or a list of numbers); controller a type or a list; vary {"robot.m": "20:40:3"}
-    or ["robot.m=20:40:3"]; set as for Scenario.load; jobs (default every core); out (default
-    sweeps/<scenario name>); shard "K/N". Returns a SweepResult."""
+def sweep(scenario, mu=None, controller=None, vary=None, set=None, jobs=None, out=None,
+          shard=None, tol=None, mu_precision=0.005, force=False, progress=False, plant="mujoco"):
+    """`skidpad sweep`: scenario a path; mu "start:stop:count" or "a,b,c" (or a list of
+    numbers; required on plant "mujoco", none on "paper"); controller a type or a list; vary
+    {"robot.m": "20:40:3"} or ["robot.m=20:40:3"] (two keys draw a basin map); set as for
+    Scenario.load; tol metrics.tol_lost (default the scenario's); jobs (default every core);
+    out (default sweeps/<scenario name>); shard "K/N". Returns a SweepResult."""
     o = _skidpad._SweepOptions()
     o.scenario = _scenario_file(scenario)
-    o.mu = mu if isinstance(mu, str) else ",".join(repr(float(m)) for m in mu)
+    o.plant = plant
+    if mu is not None:
+        o.mu = mu if isinstance(mu, str) else ",".join(repr(float(m)) for m in mu)
     o.controllers = _list(controller)
     if isinstance(vary, dict):
         vary = [f"{k}={v if isinstance(v, str) else ','.join(_toml(x) for x in v)}"
@@ -250,7 +253,8 @@ def sweep(scenario, mu, controller=None, vary=None, set=None, jobs=None, out=Non
     o.vary = _list(vary)
     o.sets = (scenario.sets if isinstance(scenario, Scenario) else []) + _sets(set)
     o.shard = shard
-    o.tol, o.mu_precision = float(tol), float(mu_precision)
+    o.tol = None if tol is None else float(tol)
+    o.mu_precision = float(mu_precision)
     o.jobs = int(jobs or 0)
     o.out = _os.fspath(out) if out is not None else ""
     o.force = bool(force)

@@ -150,7 +150,7 @@ std::shared_ptr<RunOutput> run(const LoadedScenario& sc, Controller* controller,
       m = compute_metrics(result->run, s.metrics, s.controller.te);
     }
     result->metrics_json = metrics_json(m, result->run, s);
-    result->status = m.status;
+    result->status = status_name(m.verdict.status);
   }
   return result;
 }
@@ -323,6 +323,14 @@ PYBIND11_MODULE(_skidpad, m) {
       .def_readwrite("sets", &SweepOptions::sets)
       .def_readwrite("shard", &SweepOptions::shard)
       .def_readwrite("tol", &SweepOptions::tol)
+      .def_property(
+          "plant",
+          [](const SweepOptions& o) { return o.plant == PlantKind::paper ? "paper" : "mujoco"; },
+          [](SweepOptions& o, const std::string& p) {
+            if (p != "paper" && p != "mujoco")
+              throw InputError("plant '" + p + "': expected \"paper\" or \"mujoco\"");
+            o.plant = p == "paper" ? PlantKind::paper : PlantKind::mujoco;
+          })
       .def_readwrite("mu_precision", &SweepOptions::mu_precision)
       .def_readwrite("jobs", &SweepOptions::jobs)
       .def_readwrite("out", &SweepOptions::out)

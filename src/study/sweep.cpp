@@ -490,8 +490,9 @@ SweepReport run_sweep(const SweepOptions& options, std::ostream& progress, bool 
     r.dir = p.out;
     r.rows = p.shard ? p.grid.points(*p.shard).size() : p.grid.size();
     r.summary = "dry run: " + std::to_string(r.rows) + " grid runs (" +
-                std::to_string(p.grid.groups()) + " groups x " +
-                std::to_string(p.grid.mu().size()) + " frictions" +
+                std::to_string(p.grid.groups()) + " groups" +
+                (p.paper ? std::string(" on the paper plant")
+                         : " x " + std::to_string(p.grid.mu().size()) + " frictions") +
                 (p.shard ? ", shard " + p.shard->text() : std::string()) +
                 "), arguments valid; nothing run or written\n";
     return r;
