@@ -165,6 +165,9 @@ const std::map<std::string, Getter>& getters() {
     t["metrics.settle_time"] = get([](const Scenario& s) { return s.metrics.settle_time; });
     t["metrics.tol_pos"] = get([](const Scenario& s) { return s.metrics.tol_pos; });
     t["metrics.tol_theta"] = get([](const Scenario& s) { return s.metrics.tol_theta; });
+    t["metrics.tol_lost"] = get([](const Scenario& s) { return s.metrics.tol_lost; });
+    t["metrics.runaway_pos"] = get([](const Scenario& s) { return s.metrics.runaway_pos; });
+    t["metrics.runaway_speed"] = get([](const Scenario& s) { return s.metrics.runaway_speed; });
     const auto& m = [](const Scenario& s) -> const MujocoConfig& { return s.mujoco; };
     t["mujoco.model"] = get([m](const Scenario& s) { return m(s).model; });
     t["mujoco.timestep"] = get([m](const Scenario& s) { return m(s).timestep; });

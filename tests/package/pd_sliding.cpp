@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       const skidpad::RunResult run = skidpad::simulate(s, law);
       const skidpad::Metrics m = skidpad::compute_metrics(run, s.metrics, s.controller.te);
       std::printf("%s %s %s rms_settled_m %.6g\n", plant, run.controller.c_str(),
-                  m.status.c_str(), m.position.rms_settled);
+                  skidpad::status_name(m.verdict.status).c_str(), m.position.rms_settled);
     } catch (const skidpad::InputError& e) {
       std::fprintf(stderr, "pd_sliding: %s\n", e.what());
       return 2;
