@@ -314,7 +314,10 @@ const std::map<std::string, Setter>& key_table() {
     numbers<MetricsConfig>(t, [](Scenario& s) -> MetricsConfig& { return s.metrics; },
             {{"metrics.settle_time", &MetricsConfig::settle_time},
              {"metrics.tol_pos", &MetricsConfig::tol_pos},
-             {"metrics.tol_theta", &MetricsConfig::tol_theta}});
+             {"metrics.tol_theta", &MetricsConfig::tol_theta},
+             {"metrics.tol_lost", &MetricsConfig::tol_lost},
+             {"metrics.runaway_pos", &MetricsConfig::runaway_pos},
+             {"metrics.runaway_speed", &MetricsConfig::runaway_speed}});
     // [mujoco] keys
     t["mujoco.model"] = [](Scenario& s, const toml::node& n, Context& c, const std::string& k) {
       s.mujoco.model = relative_to_scenario(text(n, k), c, k).string();
