@@ -149,7 +149,7 @@ TEST(ComputeMetrics, KnownAnswersOnASyntheticLog) {
   MetricsConfig config;
   config.settle_time = 5.0, config.tol_pos = 0.01, config.tol_theta = 0.01;
   const Metrics m = compute_metrics(synthetic_run(), config, kTe);
-  EXPECT_EQ(m.status, "ok");
+  EXPECT_EQ(m.verdict.status, Status::ok);
   EXPECT_NEAR(m.duration, 10.0, 1e-12);
   EXPECT_NEAR(m.position.rms, std::sqrt((200 * 0.25 + 801 * 0.002 * 0.002) / 1001.0), 1e-12);
   EXPECT_NEAR(m.position.max, 0.5, 1e-12);
@@ -179,7 +179,7 @@ TEST(ComputeMetrics, NoConvergenceWhenTheErrorEndsOutsideOrTheRunDiverged) {
   RunResult diverged = synthetic_run();
   diverged.status = RunStatus::diverged;
   const Metrics m = compute_metrics(diverged, config, kTe);
-  EXPECT_EQ(m.status, "diverged");
+  EXPECT_EQ(m.verdict.status, Status::diverged);
   EXPECT_FALSE(m.convergence_time);
 }
 
