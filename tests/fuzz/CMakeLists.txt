@@ -8,7 +8,9 @@ set(SKIDPAD_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefi
     -fno-omit-frame-pointer -g -O1)
 file(GLOB SKIDPAD_PARSE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/control/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/estimation/*.cpp
   ${PROJECT_SOURCE_DIR}/src/app/scenario*.cpp ${PROJECT_SOURCE_DIR}/src/app/reference_csv.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/number_text.cpp
   ${PROJECT_SOURCE_DIR}/src/mujoco/mujoco_config.cpp
   ${PROJECT_SOURCE_DIR}/src/render/render_config.cpp
   ${PROJECT_SOURCE_DIR}/src/study/sweep_grid.cpp)
