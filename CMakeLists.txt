@@ -22,6 +22,7 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)  # PNG frames' deflate
 
 set(SKIDPAD_WARNINGS -Wall -Wextra -Wpedantic)
 # GCC 12's -Wrestrict fires on inlined std::string concatenation in optimised builds (a false
@@ -58,7 +59,7 @@ set_target_properties(skidpad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(skidpad PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_link_libraries(skidpad
   PUBLIC Eigen3::Eigen mujoco::mujoco nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::OSMesa Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::OSMesa PkgConfig::Deflate Threads::Threads ${CMAKE_DL_LIBS})
 
 add_executable(skidpad_cli src/cli/main.cpp)
 set_target_properties(skidpad_cli PROPERTIES OUTPUT_NAME skidpad)
@@ -84,6 +85,7 @@ find_dependency(PNG)
 find_dependency(Threads)
 find_dependency(PkgConfig)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
 include("${CMAKE_CURRENT_LIST_DIR}/skidpadTargets.cmake")
 # The installed models/ and scenarios/ (the library also finds them itself).
 get_filename_component(skidpad_DATA_DIR "${CMAKE_CURRENT_LIST_DIR}/@SKIDPAD_CONFIG_TO_DATA@" ABSOLUTE)

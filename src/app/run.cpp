@@ -1,5 +1,7 @@
 #include "skidpad/app/run.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -7,6 +9,7 @@
 #include "skidpad/app/run_status.hpp"
 #include "skidpad/app/scenario_io.hpp"
 #include "skidpad/core/errors.hpp"
+#include "skidpad/core/friction_limit.hpp"
 #include "skidpad/mujoco/mujoco_plant.hpp"
 #include "skidpad/plant/paper_plant.hpp"
 
@@ -60,8 +63,7 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
   const double te = scenario.controller.te;
   // The reference uses the robot as the user models it ([nominal]).
   const RobotParams believed = nominal_robot(scenario.robot, scenario.nominal);
-  const ReferenceTrajectory reference(scenario.reference, believed, scenario.simulation.duration,
-                                      te);
+  ReferenceStream reference(scenario.reference, believed, scenario.simulation.duration, te);
   std::unique_ptr<Plant> plant = make_plant(scenario);
   Controller* const controller = &law;
 
@@ -73,16 +75,23 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
   for (auto& c : plant->extra_columns()) columns.push_back(std::move(c));
   RunOutcome result;
   result.controller = controller->name();
-  result.mu_req = reference.max_acceleration() / g;
-  if (const auto support = plant->support())
-    result.mu_phys = physical_friction(*support, reference, scenario.robot.l);
-  if (hooks.on_start) hooks.on_start(*plant, reference);
+  // mu_req and mu_phys are over the whole path: taken from every sample of the stream.
+  const std::optional<SupportModel> support = plant->support();
+  double mu_phys = 0.0;
+  auto next_sample = [&] {
+    const ReferenceSample ref = reference.next();
+    if (support) mu_phys = std::max(mu_phys, sample_friction(*support, ref, scenario.robot.l));
+    return ref;
+  };
+  if (hooks.on_start)  // the whole path, for a renderer's decor
+    hooks.on_start(*plant, ReferenceTrajectory(scenario.reference, believed,
+                                               scenario.simulation.duration, te));
 
-  const auto samples = reference.samples().size();
+  const auto samples = reference.size();
   sink.begin(columns, samples);
   std::vector<double> row, extra;
   for (std::size_t k = 0; k < samples; ++k) {
-    const ReferenceSample& ref = reference.samples()[k];
+    const ReferenceSample ref = next_sample();
     const BodyState truth = plant->truth();
     if (const char* bad = non_finite(truth)) {
       std::ostringstream msg;
@@ -118,6 +127,9 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
       break;
     }
   }
+  while (!reference.done()) next_sample();
+  result.mu_req = reference.max_acceleration() / g;
+  if (support) result.mu_phys = mu_phys;
   return result;
 }
 

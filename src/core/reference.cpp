@@ -53,11 +53,9 @@ double acceleration_of_M(const RobotParams& robot, const ReferenceSample& s) {
   return std::hypot(dA - s.v_yr * w, s.dv_yr + A * w);
 }
 
-}  // namespace
-
-ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec, const RobotParams& robot,
-                                         double duration, double dt)
-    : dt_(dt) {
+// The grid's last index, after checking the inputs.
+std::size_t last_index(const ReferenceSpec& spec, const RobotParams& robot, double duration,
+                       double dt) {
   robot.validate();
   require_positive("reference: dt", dt);
   require_non_negative("reference: duration", duration);
@@ -66,37 +64,62 @@ ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec, const RobotP
                                 " samples, at most " + number_text(max_reference_samples));
   validate(spec.v_yr, "reference.v_yr");
   validate(spec.v_thetar, "reference.v_thetar");
-  const auto n = static_cast<std::size_t>(std::llround(duration / dt));
-  samples_.reserve(n + 1);
-  Pose pose{spec.p_WMr0 - robot.d * e_l(spec.theta_r0), spec.theta_r0};
-  double v_xr = spec.v_xr0;
-  for (std::size_t k = 0;; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    samples_.push_back(make_sample(spec, robot, t, pose, v_xr));
-    max_acceleration_ = std::max(max_acceleration_, acceleration_of_M(robot, samples_.back()));
-    if (k == n) break;
-    // v_xr over the step: exact (6) with coefficients frozen at the midpoint; linear in between.
-    const ProfileValue ym = evaluate(spec.v_yr, t + 0.5 * dt);
-    const ProfileValue tm = evaluate(spec.v_thetar, t + 0.5 * dt);
-    const double v_xr_next = skid_step(robot, v_xr, ym.v, tm.v, dt);
-    // Pose by RK4: dp_N/dt = v_xr e_t + v_yr e_l, dtheta/dt = v_thetar / l.
-    auto rate = [&](double tau, const Pose& q) {
-      const double v_x = v_xr + (v_xr_next - v_xr) * (tau - t) / dt;
-      const double v_y = evaluate(spec.v_yr, tau).v;
-      const double v_th = evaluate(spec.v_thetar, tau).v;
-      return Pose{v_x * e_t(q.theta) + v_y * e_l(q.theta), v_th / robot.l};
-    };
-    auto add = [](const Pose& q, const Pose& k, double h) {
-      return Pose{q.p_WN + h * k.p_WN, q.theta + h * k.theta};
-    };
-    const Pose k1 = rate(t, pose);
-    const Pose k2 = rate(t + 0.5 * dt, add(pose, k1, 0.5 * dt));
-    const Pose k3 = rate(t + 0.5 * dt, add(pose, k2, 0.5 * dt));
-    const Pose k4 = rate(t + dt, add(pose, k3, dt));
-    pose.p_WN += dt / 6.0 * (k1.p_WN + 2.0 * k2.p_WN + 2.0 * k3.p_WN + k4.p_WN);
-    pose.theta += dt / 6.0 * (k1.theta + 2.0 * k2.theta + 2.0 * k3.theta + k4.theta);
-    v_xr = v_xr_next;
-  }
+  return static_cast<std::size_t>(std::llround(duration / dt));
+}
+
+}  // namespace
+
+ReferenceStream::ReferenceStream(const ReferenceSpec& spec, const RobotParams& robot,
+                                 double duration, double dt)
+    : spec_(spec),
+      robot_(robot),
+      dt_(dt),
+      n_(last_index(spec, robot, duration, dt)),
+      p_WN_(spec.p_WMr0 - robot.d * e_l(spec.theta_r0)),
+      theta_(spec.theta_r0),
+      v_xr_(spec.v_xr0) {}
+
+ReferenceSample ReferenceStream::next() {
+  const ReferenceSpec& spec = spec_;
+  const RobotParams& robot = robot_;
+  const double dt = dt_;
+  const double t = static_cast<double>(k_) * dt;
+  Pose pose{p_WN_, theta_};
+  const ReferenceSample sample = make_sample(spec, robot, t, pose, v_xr_);
+  max_acceleration_ = std::max(max_acceleration_, acceleration_of_M(robot, sample));
+  if (k_++ == n_) return sample;
+  const double v_xr = v_xr_;
+  // v_xr over the step: exact (6) with coefficients frozen at the midpoint; linear in between.
+  const ProfileValue ym = evaluate(spec.v_yr, t + 0.5 * dt);
+  const ProfileValue tm = evaluate(spec.v_thetar, t + 0.5 * dt);
+  const double v_xr_next = skid_step(robot, v_xr, ym.v, tm.v, dt);
+  // Pose by RK4: dp_N/dt = v_xr e_t + v_yr e_l, dtheta/dt = v_thetar / l.
+  auto rate = [&](double tau, const Pose& q) {
+    const double v_x = v_xr + (v_xr_next - v_xr) * (tau - t) / dt;
+    const double v_y = evaluate(spec.v_yr, tau).v;
+    const double v_th = evaluate(spec.v_thetar, tau).v;
+    return Pose{v_x * e_t(q.theta) + v_y * e_l(q.theta), v_th / robot.l};
+  };
+  auto add = [](const Pose& q, const Pose& k, double h) {
+    return Pose{q.p_WN + h * k.p_WN, q.theta + h * k.theta};
+  };
+  const Pose k1 = rate(t, pose);
+  const Pose k2 = rate(t + 0.5 * dt, add(pose, k1, 0.5 * dt));
+  const Pose k3 = rate(t + 0.5 * dt, add(pose, k2, 0.5 * dt));
+  const Pose k4 = rate(t + dt, add(pose, k3, dt));
+  p_WN_ += dt / 6.0 * (k1.p_WN + 2.0 * k2.p_WN + 2.0 * k3.p_WN + k4.p_WN);
+  theta_ += dt / 6.0 * (k1.theta + 2.0 * k2.theta + 2.0 * k3.theta + k4.theta);
+  v_xr_ = v_xr_next;
+  return sample;
+}
+
+ReferenceTrajectory::ReferenceTrajectory(const ReferenceSpec& spec, const RobotParams& robot,
+                                         double duration, double dt)
+    : dt_(dt) {
+  ReferenceStream stream(spec, robot, duration, dt);
+  samples_.reserve(stream.size());
+  while (!stream.done()) samples_.push_back(stream.next());
+  max_acceleration_ = stream.max_acceleration();
 }
 
 ReferenceSample ReferenceTrajectory::at(double t) const {

@@ -1,11 +1,11 @@
 #include "skidpad/render/png_io.hpp"
 
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <png.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <csetjmp>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -15,39 +15,35 @@
 namespace skidpad {
 namespace {
 
-struct ErrorSink {
-  char message[256] = "";
+struct CompressorFree {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-void on_error(png_structp png, png_const_charp msg) {
-  auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
-  std::snprintf(sink->message, sizeof sink->message, "%s", msg);
-  std::longjmp(png_jmpbuf(png), 1);
+// One compressor a thread (the frame writer's), at libdeflate's fastest level.
+libdeflate_compressor* compressor() {
+  thread_local std::unique_ptr<libdeflate_compressor, CompressorFree> c(
+      libdeflate_alloc_compressor(1));
+  if (!c) throw std::runtime_error("render: cannot allocate a deflate compressor");
+  return c.get();
 }
 
-void on_warning(png_structp, png_const_charp) {}
-
-void on_write(png_structp png, png_bytep data, png_size_t n) {
-  auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
-  out->insert(out->end(), data, data + n);
+void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
 }
 
-void on_flush(png_structp) {}
+// Appends the chunk whose type and data were written from `start` on: its length before,
+// its CRC after.
+void close_chunk(std::vector<unsigned char>& out, std::size_t start) {
+  const auto length = static_cast<std::uint32_t>(out.size() - start - 4);
+  for (int i = 0; i < 4; ++i) out[start - 4 + i] = static_cast<unsigned char>(length >> (24 - 8 * i));
+  put_u32(out, libdeflate_crc32(0, out.data() + start, out.size() - start));
+}
 
-// The libpng calls, alone in a frame with no C++ objects, so that a longjmp out of libpng
-// skips no destructor. Returns false after a libpng error.
-bool write_rows(png_structp png, png_infop info, int width, int height,
-                png_bytepp rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
-               8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_compression_level(png, 1);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, info);
-  return true;
+std::size_t open_chunk(std::vector<unsigned char>& out, const char (&type)[5]) {
+  put_u32(out, 0);  // the length, filled in by close_chunk
+  const std::size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  return start;
 }
 
 std::runtime_error system_error(const std::string& what, const std::filesystem::path& file,
@@ -59,22 +55,33 @@ std::runtime_error system_error(const std::string& what, const std::filesystem::
 }  // namespace
 
 void encode_png(const Image& image, std::vector<unsigned char>& out) {
-  out.clear();
-  ErrorSink sink;
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, on_error, on_warning);
-  if (!png) throw std::runtime_error("render: png_create_write_struct failed");
-  png_infop info = png_create_info_struct(png);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  thread_local std::vector<unsigned char> raw;  // the filtered scanlines: filter byte 0, row
+  const std::size_t stride = image.stride();
+  raw.resize(static_cast<std::size_t>(image.height) * (stride + 1));
   for (int y = 0; y < image.height; ++y) {
-    rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.row(y));
+    unsigned char* line = raw.data() + static_cast<std::size_t>(y) * (stride + 1);
+    line[0] = 0;
+    std::memcpy(line + 1, image.row(y), stride);
   }
-  png_set_write_fn(png, &out, on_write, on_flush);
-  const bool ok = info && write_rows(png, info, image.width, image.height, rows.data());
-  png_destroy_write_struct(&png, info ? &info : nullptr);
-  if (!ok) throw std::runtime_error(std::string("render: PNG encoding failed: ") + sink.message);
-}
+  libdeflate_compressor* c = compressor();
+  const std::size_t bound = libdeflate_zlib_compress_bound(c, raw.size());
 
+  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  out.assign(signature, signature + 8);
+  std::size_t start = open_chunk(out, "IHDR");
+  put_u32(out, static_cast<std::uint32_t>(image.width));
+  put_u32(out, static_cast<std::uint32_t>(image.height));
+  out.insert(out.end(), {8, 2, 0, 0, 0});  // 8-bit RGB, deflate, adaptive filters, no interlace
+  close_chunk(out, start);
+  start = open_chunk(out, "IDAT");
+  out.resize(start + 4 + bound);
+  const std::size_t n = libdeflate_zlib_compress(c, raw.data(), raw.size(), out.data() + start + 4, bound);
+  if (n == 0) throw std::runtime_error("render: PNG encoding failed: deflate output too large");
+  out.resize(start + 4 + n);
+  close_chunk(out, start);
+  start = open_chunk(out, "IEND");
+  close_chunk(out, start);
+}
 Image read_png(const std::filesystem::path& file) {
   png_image header;
   std::memset(&header, 0, sizeof header);

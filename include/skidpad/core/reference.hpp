@@ -1,7 +1,8 @@
 #pragma once
 // The reference trajectory: v_yr(t), v_thetar(t) from profiles, v_xr from the skid
-// equation (6), and the reference pose of M_r integrated from them. Computed once on a
-// fixed grid; read at any time by interpolation.
+// equation (6), and the reference pose of M_r integrated from them on a fixed grid: one
+// sample at a time (ReferenceStream, what a run needs, in constant memory), or all at once
+// and read at any time by interpolation (ReferenceTrajectory).
 
 #include <Eigen/Core>
 #include <vector>
@@ -28,8 +29,32 @@ struct ReferenceSpec {
   double v_xr0 = 0.0;                       // initial lateral velocity of N_r [m/s]
 };
 
-// The most grid points a trajectory holds (each about 100 bytes).
+// The most grid points a reference has (a trajectory holds each in about 100 bytes).
 inline constexpr double max_reference_samples = 1e8;
+
+// The grid's samples in order: pose with RK4, v_xr exactly per step (6). Throws as
+// ReferenceTrajectory does for bad inputs.
+class ReferenceStream {
+ public:
+  ReferenceStream(const ReferenceSpec& spec, const RobotParams& robot, double duration, double dt);
+
+  std::size_t size() const { return n_ + 1; }  // samples on [0, duration]
+  bool done() const { return k_ > n_; }
+  // The next sample; then the state steps on. Only while !done().
+  ReferenceSample next();
+  // max |a| of M_r over the samples given so far [m/s^2].
+  double max_acceleration() const { return max_acceleration_; }
+
+ private:
+  ReferenceSpec spec_;
+  RobotParams robot_;
+  double dt_;
+  std::size_t n_, k_ = 0;
+  Eigen::Vector2d p_WN_;  // N_r, world [m]
+  double theta_;          // [rad]
+  double v_xr_;           // [m/s]
+  double max_acceleration_ = 0.0;
+};
 
 class ReferenceTrajectory {
  public:

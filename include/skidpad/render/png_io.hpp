@@ -1,5 +1,5 @@
 #pragma once
-// PNG encoding and decoding with libpng, and files that never appear half-written.
+// PNG encoding (libdeflate), decoding (libpng), and files that never appear half-written.
 
 #include <filesystem>
 #include <span>
@@ -10,8 +10,9 @@
 namespace skidpad {
 
 // Encodes `image` as an 8-bit RGB PNG into `out` (replacing its contents). Tuned for speed:
-// no filter, zlib level 1 (measured on a 720p frame: the fastest of the filter and zlib
-// strategy choices, and as small as the Sub filter). Throws std::runtime_error on failure.
+// no filter, one IDAT chunk deflated by libdeflate at level 1 (on a 720p frame 1.5x faster
+// than zlib level 1, the fastest libpng setting, and 25% smaller; libspng would deflate with
+// zlib too). Throws std::runtime_error on failure.
 void encode_png(const Image& image, std::vector<unsigned char>& out);
 
 // Decodes a PNG file of any colour type to 8-bit RGB (alpha dropped, grey and palette
