@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -190,6 +194,64 @@ TEST(MujocoPlant, IdenticalRunsAreBitIdentical) {
   EXPECT_EQ(va, vb);
   EXPECT_EQ(a->measure().p_WM, b->measure().p_WM);
   EXPECT_EQ(a->measure().a_theta, b->measure().a_theta);
+}
+
+// The settled rest is computed once per model and pose; a state cached in another process
+// (a sweep's worker) and imported gives the same run, bit for bit.
+TEST(MujocoPlant, RestStateIsCachedPerModelAndPoseAcrossProcesses) {
+  MujocoConfig config;
+  BodyState start;
+  start.p_WM = {0.123, -0.456};  // a pose no other test uses
+  start.v_y = 1.0;
+  export_rest_states();  // drop what earlier tests added
+  auto qpos_after = [&](const MujocoConfig& c) {
+    MujocoPlant plant(c, RobotParams{}, start, te);
+    for (int k = 0; k < 100; ++k) plant.advance(gentle(plant.time()), te);
+    const mjModel* m = plant.model();
+    return std::vector<double>(plant.data()->qpos, plant.data()->qpos + m->nq);
+  };
+  const std::vector<double> first = qpos_after(config);
+  EXPECT_FALSE(export_rest_states().empty()) << "the first plant settles and keeps its rest";
+  EXPECT_EQ(qpos_after(config), first) << "the cached rest gives the same run";
+  EXPECT_TRUE(export_rest_states().empty()) << "the second plant found it cached";
+  MujocoConfig icy = config;
+  icy.mu = 0.3;  // another model: friction is part of it
+  qpos_after(icy);
+  EXPECT_FALSE(export_rest_states().empty());
+
+  // A child settles a new pose and sends its rest and its run; imported, the rest is a hit.
+  start.p_WM = {0.789, 0.321};
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::vector<double> q = qpos_after(config);
+    const std::string rest = export_rest_states();
+    const std::uint64_t n = rest.size();
+    const bool ok = ::write(fds[1], &n, sizeof n) == sizeof n &&
+                    ::write(fds[1], rest.data(), n) == static_cast<ssize_t>(n) &&
+                    ::write(fds[1], q.data(), q.size() * sizeof(double)) ==
+                        static_cast<ssize_t>(q.size() * sizeof(double));
+    ::_exit(ok ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) bytes.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  std::uint64_t n = 0;
+  ASSERT_GE(bytes.size(), sizeof n);
+  std::memcpy(&n, bytes.data(), sizeof n);
+  ASSERT_GT(n, 0u);
+  import_rest_states(std::string_view(bytes).substr(sizeof n, n));
+  std::vector<double> child(first.size());
+  ASSERT_EQ(bytes.size(), sizeof n + n + child.size() * sizeof(double));
+  std::memcpy(child.data(), bytes.data() + sizeof n + n, child.size() * sizeof(double));
+  EXPECT_EQ(qpos_after(config), child);
+  EXPECT_TRUE(export_rest_states().empty()) << "the imported rest was used";
 }
 
 TEST(MujocoPlant, SensorNoiseHasTheStatedSizeAndSeed) {

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -99,6 +102,15 @@ std::filesystem::path resolve_model_path(const std::string& model) {
 
 ModelPtr load_model(const std::filesystem::path& file) {
   install_mujoco_handlers();
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::string>, ModelPtr> compiled;  // by path and text
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::pair<std::string, std::string> key{file.string(), text.str()};
+  const std::lock_guard lock(mutex);
+  if (const auto it = compiled.find(key); it != compiled.end())
+    return ModelPtr(mj_copyModel(nullptr, it->second.get()));
   char error[1000] = "";
   ModelPtr m;
   try {
@@ -107,7 +119,9 @@ ModelPtr load_model(const std::filesystem::path& file) {
     throw std::invalid_argument("mujoco.model: " + file.string() + ": " + e.what());
   }
   if (!m) throw std::invalid_argument("mujoco.model: " + file.string() + ": " + one_line(error));
-  return m;
+  ModelPtr copy(mj_copyModel(nullptr, m.get()));
+  compiled.emplace(key, std::move(m));
+  return copy;
 }
 
 DataPtr make_data(const mjModel* m, const std::string& file) {

@@ -3,6 +3,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <mutex>
 #include <cmath>
 #include <stdexcept>
 
@@ -127,9 +131,15 @@ void MujocoPlant::place(const BodyState& initial) {
   put_m_at_initial();
   mju_copy3(m->opt.gravity, Eigen::Vector3d(0.0, 0.0, -g * std::cos(config_.slope)).data());
   apply_friction_map();
-  for (int i = 0, n = static_cast<int>(std::ceil(settle_time / dt)); i < n; ++i) mj_step(m, d);
-  contact_force_[0] = contact_force_[1] = Eigen::Vector3d::Zero();
-  add_contact_forces(contact_force_);
+  std::string key(static_cast<std::size_t>(mj_sizeModel(m)), '\0');
+  mj_saveModel(m, nullptr, key.data(), static_cast<int>(key.size()));
+  key.append(reinterpret_cast<const char*>(d->qpos), sizeof(mjtNum) * static_cast<std::size_t>(m->nq));
+  if (!restore_rest(key)) {
+    for (int i = 0, n = static_cast<int>(std::ceil(settle_time / dt)); i < n; ++i) mj_step(m, d);
+    contact_force_[0] = contact_force_[1] = Eigen::Vector3d::Zero();
+    add_contact_forces(contact_force_);
+    keep_rest(std::move(key));
+  }
 
   // Keep the rest height and tilt; restore the exact heading and position.
   const Eigen::Quaterniond q_rest = quat(d->qpos + qa + 3);
@@ -174,6 +184,91 @@ void MujocoPlant::place(const BodyState& initial) {
   theta_truth_ = initial.theta;
   apply_friction_map();
   mj_step1(m, d);
+}
+
+namespace {
+
+// The rest states: key -> the values of RestLayout's fields in order.
+struct RestCache {
+  std::mutex mutex;
+  std::map<std::string, std::vector<double>> entries;
+  std::vector<std::string> added;  // keys not yet exported
+};
+
+RestCache& rest_cache() {
+  static RestCache cache;
+  return cache;
+}
+
+// What of mjData carries from one step to the next, and the rest's contact forces.
+std::vector<std::pair<double*, std::size_t>> rest_fields(const mjModel* m, mjData* d,
+                                                         Eigen::Vector3d (&force)[2]) {
+  const auto n = [](int k) { return static_cast<std::size_t>(k); };
+  return {{d->qpos, n(m->nq)},           {d->qvel, n(m->nv)},
+          {d->act, n(m->na)},            {d->qacc_warmstart, n(m->nv)},
+          {force[0].data(), 3},          {force[1].data(), 3}};
+}
+
+void append_bytes(std::string& out, const void* p, std::size_t n) {
+  out.append(static_cast<const char*>(p), n);
+}
+
+}  // namespace
+
+bool MujocoPlant::restore_rest(const std::string& key) {
+  RestCache& cache = rest_cache();
+  const std::lock_guard lock(cache.mutex);
+  const auto it = cache.entries.find(key);
+  if (it == cache.entries.end()) return false;
+  const double* v = it->second.data();
+  for (const auto& [field, n] : rest_fields(m_.get(), d_.get(), contact_force_)) {
+    std::copy(v, v + n, field);
+    v += n;
+  }
+  for (mjWarningStat& w : d_->warning) w.lastinfo = static_cast<int>(*v++), w.number = static_cast<int>(*v++);
+  return true;
+}
+
+void MujocoPlant::keep_rest(std::string key) {
+  std::vector<double> values;
+  for (const auto& [field, n] : rest_fields(m_.get(), d_.get(), contact_force_))
+    values.insert(values.end(), field, field + n);
+  for (const mjWarningStat& w : d_->warning) values.push_back(w.lastinfo), values.push_back(w.number);
+  RestCache& cache = rest_cache();
+  const std::lock_guard lock(cache.mutex);
+  if (cache.entries.emplace(key, std::move(values)).second) cache.added.push_back(std::move(key));
+}
+
+std::string export_rest_states() {
+  RestCache& cache = rest_cache();
+  const std::lock_guard lock(cache.mutex);
+  std::string out;
+  for (const std::string& key : cache.added) {
+    const std::vector<double>& v = cache.entries.at(key);
+    const std::uint64_t sizes[2] = {key.size(), v.size()};
+    append_bytes(out, sizes, sizeof sizes);
+    append_bytes(out, key.data(), key.size());
+    append_bytes(out, v.data(), v.size() * sizeof(double));
+  }
+  cache.added.clear();
+  return out;
+}
+
+void import_rest_states(std::string_view bytes) {
+  RestCache& cache = rest_cache();
+  const std::lock_guard lock(cache.mutex);
+  while (bytes.size() >= 2 * sizeof(std::uint64_t)) {
+    std::uint64_t sizes[2];
+    std::memcpy(sizes, bytes.data(), sizeof sizes);
+    bytes.remove_prefix(sizeof sizes);
+    if (bytes.size() < sizes[0] + sizes[1] * sizeof(double)) return;  // truncated: ignored
+    std::string key(bytes.substr(0, sizes[0]));
+    bytes.remove_prefix(sizes[0]);
+    std::vector<double> values(sizes[1]);
+    std::memcpy(values.data(), bytes.data(), sizes[1] * sizeof(double));
+    bytes.remove_prefix(sizes[1] * sizeof(double));
+    cache.entries.emplace(std::move(key), std::move(values));
+  }
 }
 
 Eigen::Vector3d MujocoPlant::wheel_centre(int side) const {

@@ -13,6 +13,7 @@
 #include "skidpad/app/figure.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/scenario_io.hpp"
+#include "skidpad/mujoco/mujoco_plant.hpp"
 #include "skidpad/study/sweep_basin.hpp"
 #include "skidpad/study/sweep_critical.hpp"
 #include "skidpad/study/sweep_grid.hpp"
@@ -211,7 +212,9 @@ SweepRow planned_row(const Plan& p, bool refine, std::size_t group, std::size_t 
   return row;
 }
 
-// Runs the rows in worker processes and appends each to the store as it ends.
+// Runs the rows in worker processes and appends each to the store as it ends. A worker
+// sends back its row's JSON (one line) and the rest states it settled, which the workers
+// forked later inherit (mujoco_plant.hpp); the model is compiled once, in this process.
 void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& rows,
               ProgressBar& bar) {
   run_jobs(
@@ -221,13 +224,15 @@ void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& row
         Scenario s = p.groups[row.group];
         if (row.mu) s.mujoco.mu = *row.mu;
         run_row(row, s);
-        return row_json(row, p.keys).dump();
+        return row_json(row, p.keys).dump() + '\n' + export_rest_states();
       },
       [&](const JobOutcome& o) {
         SweepRow row = rows[o.job];
         try {
           if (!o.ok) throw std::runtime_error(o.text);
-          row = row_from_json(json::parse(o.text), p.keys);
+          const std::size_t line = o.text.find('\n');
+          row = row_from_json(json::parse(o.text.substr(0, line)), p.keys);
+          if (line != std::string::npos) import_rest_states(std::string_view(o.text).substr(line + 1));
         } catch (const std::exception& e) {
           row.status = Status::error;
           row.failure = e.what();

@@ -69,8 +69,12 @@ std::filesystem::path resolve_data_path(const std::filesystem::path& path);
 // loader makes the paths in scenario files absolute, from the scenario's directory).
 std::filesystem::path resolve_model_path(const std::string& model);
 
-// Compiles the MJCF file. Throws std::invalid_argument("mujoco.model: <file>: <MuJoCo's
-// message>") when MuJoCo cannot load it.
+// The compiled MJCF file: compiled once a process (per path and text of the file) and
+// copied on every later call (a copy is
+// the same model, bit for bit), so that a sweep's workers, forked from the process that
+// planned it, copy the model instead of parsing and compiling it again. Throws
+// std::invalid_argument("mujoco.model: <file>: <MuJoCo's message>") when MuJoCo cannot load
+// it. Thread-safe.
 ModelPtr load_model(const std::filesystem::path& file);
 
 // Throws std::invalid_argument("mujoco.model: <file>: <MuJoCo's message>") when MuJoCo

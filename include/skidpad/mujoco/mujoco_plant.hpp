@@ -18,6 +18,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skidpad/control/slip_control.hpp"
@@ -99,6 +100,10 @@ class MujocoPlant final : public Plant {
   // What MuJoCo said if a warning that ends a run was raised since the last call ("" if
   // none); the other warnings are reported on stderr.
   std::string new_fatal_warning(WarningCapture& warnings);
+  // The rest cache (see export_rest_states): restores the state after the rest for `key`
+  // (false when not cached); keeps the state after a rest just computed.
+  bool restore_rest(const std::string& key);
+  void keep_rest(std::string key);
   void apply_friction_map();
   // The torque map (1 kHz) on measured signals: velocities s and wheel speeds omega [rad/s].
   Eigen::Vector2d torques_for(const Command& command, const DriveState& s,
@@ -135,5 +140,15 @@ class MujocoPlant final : public Plant {
   Estimator estimator_;                 // the oracle estimator
   std::function<void(const mjModel*, const mjData*)> observer_;
 };
+
+// The settled rest before t = 0 is cached per process, keyed by the whole configured model
+// (its bytes, friction and gravity included) and the initial pose: a plant built again for
+// the same model and pose starts from the cached state (positions, velocities, the solver's
+// warm start, warnings, contact forces), bit for bit what the 0.5 s rest would give.
+// export_rest_states() gives the entries this process added since its last export, as bytes
+// for import_rest_states() in another process: a sweep's worker sends them back to the
+// parent, whose later workers inherit them.
+std::string export_rest_states();
+void import_rest_states(std::string_view bytes);
 
 }  // namespace skidpad
