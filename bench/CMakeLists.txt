@@ -7,5 +7,6 @@ foreach(file IN LISTS SKIDPAD_BENCH_FILES)
   add_executable(${name} ${file})
   target_compile_options(${name} PRIVATE ${SKIDPAD_WARNINGS})
   target_link_libraries(${name} PRIVATE skidpad benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE SKIDPAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE SKIDPAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SKIDPAD_BINARY="$<TARGET_FILE:skidpad_cli>")
 endforeach()

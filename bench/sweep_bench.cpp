@@ -1,19 +1,25 @@
-// Sweep throughput: a whole `skidpad sweep` (plan, worker processes, rows, results files and
-// figures) of 24 MuJoCo runs of a 1 m circle, 20 s simulated each, at --jobs 1 and --jobs 2.
-// runs_per_s at jobs 2 over jobs 1 is the speed-up; every friction passes, so no bisection
-// runs are added and both sweeps do the same 24 runs.
+// Sweep throughput: a whole `skidpad sweep` process (plan, worker processes, rows, results
+// files and figures) of 24 MuJoCo runs of a 1 m circle, 20 s simulated each, at --jobs 1 and
+// --jobs 2, against bare mj_step on the same compiled model for the same steps (24 times the
+// 0.5 s rest and the 20 s run). ms per run at --jobs 1 over BM_BarePhysics' is the sweep's
+// overhead; runs_per_s at jobs 2 over jobs 1 is the speed-up. Every friction passes, so no
+// bisection runs are added. Set SKIDPAD_BEFORE to another skidpad binary to measure it
+// beside this one (BM_SweepBefore).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
-#include "skidpad/study/sweep.hpp"
+#include "child_process.hpp"
+#include "skidpad/app/scenario_io.hpp"
+#include "skidpad/mujoco/mujoco_plant.hpp"
 
+namespace skidpad {
 namespace {
 
-using namespace skidpad;
 namespace fs = std::filesystem;
 
 const char* const circle = R"(
@@ -31,39 +37,76 @@ settle_time = 10.0
 
 constexpr int runs = 24;
 
-void BM_Sweep(benchmark::State& state) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("skidpad_sweep_bench_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "circle.toml") << circle;
-  SweepOptions o;
-  o.scenario = dir / "circle.toml";
-  o.mu = "0.3:1.0:" + std::to_string(runs);
-  o.jobs = static_cast<unsigned>(state.range(0));
-  std::ostringstream progress;
+fs::path bench_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("skidpad_sweep_bench_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    std::ofstream(d / "circle.toml") << circle;
+    return d;
+  }();
+  return dir;
+}
+
+void sweep(benchmark::State& state, const std::string& binary) {
+  const fs::path dir = bench_dir();
   int iteration = 0;
   for (auto _ : state) {
-    o.out = dir / ("out" + std::to_string(iteration++));
-    const SweepReport r = run_sweep(o, progress, false);
-    if (r.ran != runs) state.SkipWithError("the sweep did not do every run");
+    const fs::path out = dir / ("out" + std::to_string(iteration++));
+    if (bench::run_child({binary, "sweep", (dir / "circle.toml").string(), "--mu",
+                          "0.3:1.0:" + std::to_string(runs), "--jobs",
+                          std::to_string(state.range(0)), "--out", out.string()}) < 0.0)
+      state.SkipWithError("the sweep failed");
     state.PauseTiming();
-    fs::remove_all(o.out);
+    fs::remove_all(out);
     state.ResumeTiming();
   }
   state.counters["runs_per_s"] =
       benchmark::Counter(static_cast<double>(runs) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
-  fs::remove_all(dir);
+  state.counters["ms_per_run"] = benchmark::Counter(
+      static_cast<double>(runs) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-BENCHMARK(BM_Sweep)
-    ->ArgName("jobs")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->MinTime(8.0);
+void BM_Sweep(benchmark::State& state) { sweep(state, SKIDPAD_BINARY); }
+
+void BM_BarePhysics(benchmark::State& state) {
+  const Scenario s = load_scenario(bench_dir() / "circle.toml", {"simulation.plant=\"mujoco\""});
+  const MujocoPlant plant(s.mujoco, s.robot, s.initial, s.controller.te);
+  ModelPtr m(mj_copyModel(nullptr, plant.model()));
+  DataPtr d = make_data(m.get());
+  const long steps = std::lround((0.5 + s.simulation.duration) / m->opt.timestep);
+  for (auto _ : state) {
+    for (int r = 0; r < runs; ++r) {
+      mj_copyData(d.get(), m.get(), plant.data());
+      d->ctrl[0] = d->ctrl[1] = 0.03;  // about the damping compensation at 1 m/s [N m]
+      for (long i = 0; i < steps; ++i) mj_step(m.get(), d.get());
+      benchmark::DoNotOptimize(d->qpos[0]);
+    }
+  }
+  state.counters["runs_per_s"] =
+      benchmark::Counter(static_cast<double>(runs) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+  state.counters["ms_per_run"] = benchmark::Counter(
+      static_cast<double>(runs) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_Sweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
+BENCHMARK(BM_BarePhysics)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
 
 }  // namespace
+}  // namespace skidpad
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (const char* before = std::getenv("SKIDPAD_BEFORE")) {
+    static const std::string binary = before;
+    benchmark::RegisterBenchmark("BM_SweepBefore", [](benchmark::State& s) {
+      skidpad::sweep(s, binary);
+    })->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  std::filesystem::remove_all(skidpad::bench_dir());
+}

@@ -480,8 +480,10 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
     report.summary += basin_summary(*basin);
   }
   for (const std::string& f : figures) report.files.push_back(f + ".gp");
-  for (const std::string& f : figures)
-    if (run_gnuplot(p.out, f + ".gp")) report.files.push_back(f + ".png");
+  std::string scripts;  // one gnuplot process draws them all
+  for (const std::string& f : figures) scripts += (scripts.empty() ? "" : " -e reset ") + f + ".gp";
+  if (!figures.empty() && run_gnuplot(p.out, scripts))
+    for (const std::string& f : figures) report.files.push_back(f + ".png");
   return report;
 }
 
