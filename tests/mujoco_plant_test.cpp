@@ -15,8 +15,11 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <sstream>
 
+#include "skidpad/app/run.hpp"
+#include "skidpad/app/scenario_io.hpp"
 #include "skidpad/core/frames.hpp"
 
 namespace skidpad {
@@ -252,6 +255,54 @@ TEST(MujocoPlant, RestStateIsCachedPerModelAndPoseAcrossProcesses) {
   std::memcpy(child.data(), bytes.data() + sizeof n + n, child.size() * sizeof(double));
   EXPECT_EQ(qpos_after(config), child);
   EXPECT_TRUE(export_rest_states().empty()) << "the imported rest was used";
+}
+
+// A hit leaves mjData as the rest left it, every byte of its buffer and counters, and a
+// whole run with main's features on (cascade, traction control, field sensors and the EKF)
+// is the same run bit for bit, mu_phys included, as the one that settled.
+TEST(MujocoPlant, RestCacheHitIsTheSameRunBitForBit) {
+  export_rest_states();  // drop what earlier tests added
+  const Scenario s = load_scenario(
+      SKIDPAD_SOURCE_DIR "/scenarios/paper-circle.toml",
+      {"simulation.plant=\"mujoco\"", "controller.type=\"cascade\"",
+       "mujoco.traction.enabled=true", "sensors.profile=\"field\"", "simulation.duration=4",
+       "initial.x=0.0371", "initial.theta=0.05"});  // a pose no other test uses
+  const RunResult settled = simulate(s);
+  ASSERT_EQ(settled.status, RunStatus::ok) << settled.failure;
+  EXPECT_FALSE(export_rest_states().empty()) << "the first run settles and keeps its rest";
+  const RunResult cached = simulate(s);
+  EXPECT_TRUE(export_rest_states().empty()) << "the second run found its rest cached";
+  EXPECT_EQ(cached.status, settled.status);
+  ASSERT_EQ(cached.log.columns(), settled.log.columns());
+  ASSERT_EQ(cached.log.rows(), settled.log.rows());
+  const std::span<const double> a = settled.log.values(), b = cached.log.values();
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size_bytes()), 0) << "the logs differ";
+  ASSERT_TRUE(settled.mu_phys && cached.mu_phys);
+  EXPECT_EQ(std::memcmp(&*settled.mu_phys, &*cached.mu_phys, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&settled.mu_req, &cached.mu_req, sizeof(double)), 0);
+
+  // Straight after construction: the whole of mjData, every array and counter.
+  BodyState start;
+  start.p_WM = {-0.257, 0.613};  // another pose no other test uses
+  start.theta = 0.3, start.v_y = 1.0;
+  MujocoConfig traction;
+  traction.traction = true;
+  const MujocoPlant miss(traction, RobotParams{}, start, te);
+  const MujocoPlant hit(traction, RobotParams{}, start, te);
+  EXPECT_TRUE(export_rest_states().size() > 0);
+  const mjData* x = miss.data();
+  const mjData* y = hit.data();
+  ASSERT_EQ(x->nbuffer, y->nbuffer);
+  EXPECT_EQ(std::memcmp(x->buffer, y->buffer, static_cast<std::size_t>(x->nbuffer)), 0);
+  EXPECT_EQ(std::memcmp(x->warning, y->warning, sizeof x->warning), 0);
+  EXPECT_EQ(x->ncon, y->ncon);
+  EXPECT_EQ(x->nefc, y->nefc);
+  EXPECT_EQ(std::memcmp(&x->time, &y->time, sizeof x->time), 0);
+  std::vector<double> vx, vy;
+  miss.extra_values(vx);
+  hit.extra_values(vy);
+  EXPECT_EQ(vx, vy);
+  EXPECT_EQ(std::memcmp(&miss.support()->height, &hit.support()->height, sizeof(double)), 0);
 }
 
 TEST(MujocoPlant, SensorNoiseHasTheStatedSizeAndSeed) {

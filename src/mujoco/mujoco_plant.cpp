@@ -3,8 +3,10 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <cmath>
@@ -188,11 +190,24 @@ void MujocoPlant::place(const BodyState& initial) {
 
 namespace {
 
-// The rest states: key -> the values of RestLayout's fields in order.
+// The rest states: key -> the bytes of RestValue, oldest first when full.
 struct RestCache {
+  static constexpr std::size_t capacity = 64;  // entries (each mjData's buffer and the key)
   std::mutex mutex;
-  std::map<std::string, std::vector<double>> entries;
+  std::map<std::string, std::string> entries;
+  std::deque<std::string> order;   // keys, oldest first
   std::vector<std::string> added;  // keys not yet exported
+
+  void insert(std::string key, std::string value, bool exported) {
+    if (entries.count(key)) return;
+    while (entries.size() >= capacity) {
+      entries.erase(order.front());
+      order.pop_front();
+    }
+    entries.emplace(key, std::move(value));
+    order.push_back(key);
+    if (!exported) added.push_back(std::move(key));
+  }
 };
 
 RestCache& rest_cache() {
@@ -200,13 +215,14 @@ RestCache& rest_cache() {
   return cache;
 }
 
-// What of mjData carries from one step to the next, and the rest's contact forces.
-std::vector<std::pair<double*, std::size_t>> rest_fields(const mjModel* m, mjData* d,
-                                                         Eigen::Vector3d (&force)[2]) {
-  const auto n = [](int k) { return static_cast<std::size_t>(k); };
-  return {{d->qpos, n(m->nq)},           {d->qvel, n(m->nv)},
-          {d->act, n(m->na)},            {d->qacc_warmstart, n(m->nv)},
-          {force[0].data(), 3},          {force[1].data(), 3}};
+// A rest's value: mjData's scalars (pstack up to the buffer pointer: warnings, counts, time,
+// solver statistics), its whole buffer (every array: state, warm start, derived quantities,
+// contacts and constraints), then the rest's contact forces. The buffer holds no pointers;
+// its layout follows the model, which is in the key.
+constexpr std::size_t head_begin = offsetof(mjData, pstack), head_end = offsetof(mjData, buffer);
+
+std::size_t rest_value_size(const mjData* d) {
+  return (head_end - head_begin) + static_cast<std::size_t>(d->nbuffer) + 2 * 3 * sizeof(double);
 }
 
 void append_bytes(std::string& out, const void* p, std::size_t n) {
@@ -219,24 +235,28 @@ bool MujocoPlant::restore_rest(const std::string& key) {
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
   const auto it = cache.entries.find(key);
-  if (it == cache.entries.end()) return false;
-  const double* v = it->second.data();
-  for (const auto& [field, n] : rest_fields(m_.get(), d_.get(), contact_force_)) {
-    std::copy(v, v + n, field);
-    v += n;
+  if (it == cache.entries.end() || it->second.size() != rest_value_size(d_.get())) return false;
+  const char* v = it->second.data();
+  std::memcpy(reinterpret_cast<char*>(d_.get()) + head_begin, v, head_end - head_begin);
+  v += head_end - head_begin;
+  std::memcpy(d_->buffer, v, static_cast<std::size_t>(d_->nbuffer));
+  v += d_->nbuffer;
+  for (Eigen::Vector3d& f : contact_force_) {
+    std::memcpy(f.data(), v, 3 * sizeof(double));
+    v += 3 * sizeof(double);
   }
-  for (mjWarningStat& w : d_->warning) w.lastinfo = static_cast<int>(*v++), w.number = static_cast<int>(*v++);
   return true;
 }
 
 void MujocoPlant::keep_rest(std::string key) {
-  std::vector<double> values;
-  for (const auto& [field, n] : rest_fields(m_.get(), d_.get(), contact_force_))
-    values.insert(values.end(), field, field + n);
-  for (const mjWarningStat& w : d_->warning) values.push_back(w.lastinfo), values.push_back(w.number);
+  std::string value;
+  value.reserve(rest_value_size(d_.get()));
+  append_bytes(value, reinterpret_cast<const char*>(d_.get()) + head_begin, head_end - head_begin);
+  append_bytes(value, d_->buffer, static_cast<std::size_t>(d_->nbuffer));
+  for (const Eigen::Vector3d& f : contact_force_) append_bytes(value, f.data(), 3 * sizeof(double));
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
-  if (cache.entries.emplace(key, std::move(values)).second) cache.added.push_back(std::move(key));
+  cache.insert(std::move(key), std::move(value), false);
 }
 
 std::string export_rest_states() {
@@ -244,11 +264,12 @@ std::string export_rest_states() {
   const std::lock_guard lock(cache.mutex);
   std::string out;
   for (const std::string& key : cache.added) {
-    const std::vector<double>& v = cache.entries.at(key);
-    const std::uint64_t sizes[2] = {key.size(), v.size()};
+    const auto it = cache.entries.find(key);
+    if (it == cache.entries.end()) continue;  // evicted
+    const std::uint64_t sizes[2] = {key.size(), it->second.size()};
     append_bytes(out, sizes, sizeof sizes);
     append_bytes(out, key.data(), key.size());
-    append_bytes(out, v.data(), v.size() * sizeof(double));
+    append_bytes(out, it->second.data(), it->second.size());
   }
   cache.added.clear();
   return out;
@@ -261,13 +282,11 @@ void import_rest_states(std::string_view bytes) {
     std::uint64_t sizes[2];
     std::memcpy(sizes, bytes.data(), sizeof sizes);
     bytes.remove_prefix(sizeof sizes);
-    if (bytes.size() < sizes[0] + sizes[1] * sizeof(double)) return;  // truncated: ignored
+    if (bytes.size() < sizes[0] + sizes[1]) return;  // truncated: ignored
     std::string key(bytes.substr(0, sizes[0]));
-    bytes.remove_prefix(sizes[0]);
-    std::vector<double> values(sizes[1]);
-    std::memcpy(values.data(), bytes.data(), sizes[1] * sizeof(double));
-    bytes.remove_prefix(sizes[1] * sizeof(double));
-    cache.entries.emplace(std::move(key), std::move(values));
+    std::string value(bytes.substr(sizes[0], sizes[1]));
+    bytes.remove_prefix(sizes[0] + sizes[1]);
+    cache.insert(std::move(key), std::move(value), true);
   }
 }
 

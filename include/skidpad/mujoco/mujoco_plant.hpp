@@ -143,8 +143,9 @@ class MujocoPlant final : public Plant {
 
 // The settled rest before t = 0 is cached per process, keyed by the whole configured model
 // (its bytes, friction and gravity included) and the initial pose: a plant built again for
-// the same model and pose starts from the cached state (positions, velocities, the solver's
-// warm start, warnings, contact forces), bit for bit what the 0.5 s rest would give.
+// the same model and pose starts from the cached state (the whole of mjData after the rest:
+// every array and counter; and the rest's contact forces), bit for bit what the 0.5 s rest
+// would give. At most 64 entries, the oldest dropped first.
 // export_rest_states() gives the entries this process added since its last export, as bytes
 // for import_rest_states() in another process: a sweep's worker sends them back to the
 // parent, whose later workers inherit them.
