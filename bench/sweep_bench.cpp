@@ -47,6 +47,14 @@ fs::path bench_dir() {
   return dir;
 }
 
+// runs_per_s and ms_per_run over the iterations' runs.
+void per_run_counters(benchmark::State& state) {
+  const double n = static_cast<double>(runs) * static_cast<double>(state.iterations());
+  state.counters["runs_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["ms_per_run"] =
+      benchmark::Counter(n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void sweep(benchmark::State& state, const std::string& binary) {
   const fs::path dir = bench_dir();
   int iteration = 0;
@@ -60,12 +68,7 @@ void sweep(benchmark::State& state, const std::string& binary) {
     fs::remove_all(out);
     state.ResumeTiming();
   }
-  state.counters["runs_per_s"] =
-      benchmark::Counter(static_cast<double>(runs) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
-  state.counters["ms_per_run"] = benchmark::Counter(
-      static_cast<double>(runs) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  per_run_counters(state);
 }
 
 void BM_Sweep(benchmark::State& state) { sweep(state, SKIDPAD_BINARY); }
@@ -84,12 +87,7 @@ void BM_BarePhysics(benchmark::State& state) {
       benchmark::DoNotOptimize(d->qpos[0]);
     }
   }
-  state.counters["runs_per_s"] =
-      benchmark::Counter(static_cast<double>(runs) * static_cast<double>(state.iterations()),
-                         benchmark::Counter::kIsRate);
-  state.counters["ms_per_run"] = benchmark::Counter(
-      static_cast<double>(runs) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  per_run_counters(state);
 }
 
 BENCHMARK(BM_Sweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
