@@ -51,15 +51,14 @@ Verdict StatusTracker::verdict(const RunOutcome& run, double rms_pos_settled) co
 std::optional<std::string> runaway(const BodyState& truth, const TrackingErrors& errors,
                                    const MetricsConfig& config) {
   const double pos = std::hypot(errors.x, errors.y), speed = std::hypot(truth.v_x, truth.v_y);
-  std::ostringstream why;
+  if (!(pos > config.runaway_pos) && !(speed > config.runaway_speed)) return std::nullopt;
+  std::ostringstream why;  // only when it ran away: a stream per sample is 1% of a run
   if (pos > config.runaway_pos)
     why << "ran away: position error " << pos
         << " m beyond metrics.runaway_pos = " << config.runaway_pos << " m";
-  else if (speed > config.runaway_speed)
+  else
     why << "ran away: speed of N " << speed
         << " m/s beyond metrics.runaway_speed = " << config.runaway_speed << " m/s";
-  else
-    return std::nullopt;
   return why.str();
 }
 

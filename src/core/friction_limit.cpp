@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "skidpad/core/frames.hpp"
@@ -19,6 +20,11 @@ double sample_friction(const SupportModel& s, const ReferenceSample& ref, double
   const double W = (s.mass * s.g_normal * (s.caster - s.b) + s.height * F_f) / s.caster;
   const double N_L = 0.5 * (W - s.height * F_g / s.h), N_R = 0.5 * (W + s.height * F_g / s.h);
   if (!(N_L > 0.0 && N_R > 0.0)) return std::numeric_limits<double>::infinity();
+  // The search below depends on these five alone: a steady path repeats them sample after
+  // sample, so the last result is kept (bitwise-equal inputs give the same bits).
+  thread_local double last_in[5] = {}, last_mu = -1.0;
+  const double in[5] = {F_fL, F_fR, F_g, N_L, N_R};
+  if (last_mu >= 0.0 && std::memcmp(in, last_in, sizeof in) == 0) return last_mu;
   // max of two convex functions of the left wheel's lateral force x: golden-section search on
   // [min(0, F_g), max(0, F_g)], where the optimum lies (outside it both forces grow).
   auto mu = [&](double x) {
@@ -33,7 +39,8 @@ double sample_friction(const SupportModel& s, const ReferenceSample& ref, double
     else
       lo = x1;
   }
-  return mu(0.5 * (lo + hi));
+  std::memcpy(last_in, in, sizeof in);
+  return last_mu = mu(0.5 * (lo + hi));
 }
 
 double physical_friction(const SupportModel& s, const ReferenceTrajectory& reference, double l) {

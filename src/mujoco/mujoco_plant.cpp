@@ -133,14 +133,17 @@ void MujocoPlant::place(const BodyState& initial) {
   put_m_at_initial();
   mju_copy3(m->opt.gravity, Eigen::Vector3d(0.0, 0.0, -g * std::cos(config_.slope)).data());
   apply_friction_map();
-  std::string key(static_cast<std::size_t>(mj_sizeModel(m)), '\0');
+  // The rest cache's key: the configured model's bytes (its textures too, most of the size)
+  // and the pose, in a buffer kept per thread so that its pages are not mapped afresh per run.
+  thread_local std::string key;
+  key.resize(static_cast<std::size_t>(mj_sizeModel(m)));
   mj_saveModel(m, nullptr, key.data(), static_cast<int>(key.size()));
   key.append(reinterpret_cast<const char*>(d->qpos), sizeof(mjtNum) * static_cast<std::size_t>(m->nq));
   if (!restore_rest(key)) {
     for (int i = 0, n = static_cast<int>(std::ceil(settle_time / dt)); i < n; ++i) mj_step(m, d);
     contact_force_[0] = contact_force_[1] = Eigen::Vector3d::Zero();
     add_contact_forces(contact_force_);
-    keep_rest(std::move(key));
+    keep_rest(key);
   }
 
   // Keep the rest height and tilt; restore the exact heading and position.
@@ -194,12 +197,12 @@ namespace {
 struct RestCache {
   static constexpr std::size_t capacity = 64;  // entries (each mjData's buffer and the key)
   std::mutex mutex;
-  std::map<std::string, std::string> entries;
+  std::map<std::string, std::string, std::less<>> entries;
   std::deque<std::string> order;   // keys, oldest first
   std::vector<std::string> added;  // keys not yet exported
 
   void insert(std::string key, std::string value, bool exported) {
-    if (entries.count(key)) return;
+    if (entries.find(key) != entries.end()) return;
     while (entries.size() >= capacity) {
       entries.erase(order.front());
       order.pop_front();
@@ -231,7 +234,7 @@ void append_bytes(std::string& out, const void* p, std::size_t n) {
 
 }  // namespace
 
-bool MujocoPlant::restore_rest(const std::string& key) {
+bool MujocoPlant::restore_rest(std::string_view key) {
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
   const auto it = cache.entries.find(key);
@@ -248,7 +251,7 @@ bool MujocoPlant::restore_rest(const std::string& key) {
   return true;
 }
 
-void MujocoPlant::keep_rest(std::string key) {
+void MujocoPlant::keep_rest(std::string_view key) {
   std::string value;
   value.reserve(rest_value_size(d_.get()));
   append_bytes(value, reinterpret_cast<const char*>(d_.get()) + head_begin, head_end - head_begin);
@@ -256,7 +259,7 @@ void MujocoPlant::keep_rest(std::string key) {
   for (const Eigen::Vector3d& f : contact_force_) append_bytes(value, f.data(), 3 * sizeof(double));
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
-  cache.insert(std::move(key), std::move(value), false);
+  cache.insert(std::string(key), std::move(value), false);
 }
 
 std::string export_rest_states() {

@@ -102,8 +102,8 @@ class MujocoPlant final : public Plant {
   std::string new_fatal_warning(WarningCapture& warnings);
   // The rest cache (see export_rest_states): restores the state after the rest for `key`
   // (false when not cached); keeps the state after a rest just computed.
-  bool restore_rest(const std::string& key);
-  void keep_rest(std::string key);
+  bool restore_rest(std::string_view key);
+  void keep_rest(std::string_view key);
   void apply_friction_map();
   // The torque map (1 kHz) on measured signals: velocities s and wheel speeds omega [rad/s].
   Eigen::Vector2d torques_for(const Command& command, const DriveState& s,
