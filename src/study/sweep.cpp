@@ -213,8 +213,10 @@ SweepRow planned_row(const Plan& p, bool refine, std::size_t group, std::size_t 
 }
 
 // Runs the rows in worker processes and appends each to the store as it ends. A worker
-// sends back its row's JSON (one line) and the rest states it settled, which the workers
-// forked later inherit (mujoco_plant.hpp); the model is compiled once, in this process.
+// sends back its row's JSON (one line); the model is compiled once, in this process, and
+// the workers copy it. Their settled rests are not sent back: at about 1 MB each (the
+// model's bytes as the key, mjData's buffer) the transfer and the parent's growth cost
+// more than the 0.5 s rest a hit saves (measured: +45 ms of CPU per 20 s run).
 void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& rows,
               ProgressBar& bar) {
   run_jobs(
@@ -224,15 +226,13 @@ void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& row
         Scenario s = p.groups[row.group];
         if (row.mu) s.mujoco.mu = *row.mu;
         run_row(row, s);
-        return row_json(row, p.keys).dump() + '\n' + export_rest_states();
+        return row_json(row, p.keys).dump();
       },
       [&](const JobOutcome& o) {
         SweepRow row = rows[o.job];
         try {
           if (!o.ok) throw std::runtime_error(o.text);
-          const std::size_t line = o.text.find('\n');
-          row = row_from_json(json::parse(o.text.substr(0, line)), p.keys);
-          if (line != std::string::npos) import_rest_states(std::string_view(o.text).substr(line + 1));
+          row = row_from_json(json::parse(o.text), p.keys);
         } catch (const std::exception& e) {
           row.status = Status::error;
           row.failure = e.what();
