@@ -76,6 +76,29 @@ TEST(EkfOnMujoco, FieldAndLabTrackThePaperCircle) {
   EXPECT_LE(l, 0.002);
 }
 
+// cascade's traction control on the field sensors: it reads the slip as the wheel observers'
+// rim speeds minus the EKF's ground speed. Before the observers (1 ms count differences,
+// steps of 0.54 m/s at the rim) the tight circle was lost (RMS 4.6 m; oracle 0.40 mm).
+// Measured: tight circle 5.7 mm (traction off 5.7), paper circle 5.3 mm, ice patch max 7.4 cm
+// with peak slip ratio 0.11 (without traction the field robot loses the ice patch: 4.6 m).
+TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
+  const std::string cascade = "controller.type=\"cascade\"", field = "sensors.profile=\"field\"";
+  const Outcome tight = run(scenario("tight-circle", {cascade, field}));
+  const Outcome paper = run(scenario("paper-circle", paper_circle({cascade, field})));
+  const Outcome ice = run(scenario("ice-patch", {cascade, field}));
+  double slip_ratio = 0.0;
+  for (const char* side : {"peak_slip_ratio_left", "peak_slip_ratio_right"})
+    slip_ratio = std::max(slip_ratio, ice.m.plant.at(side));
+  std::printf("cascade, field: tight circle RMS after 8 s %.3g m, paper circle after 20 s %.3g "
+              "m, ice patch max %.3g m, peak slip ratio %.3g\n",
+              tight.m.position.rms_settled, paper.m.position.rms_settled, ice.m.position.max,
+              slip_ratio);
+  EXPECT_LE(tight.m.position.rms_settled, 0.02);
+  EXPECT_LE(paper.m.position.rms_settled, 0.015);
+  EXPECT_LE(ice.m.position.max, 0.2);
+  EXPECT_LE(slip_ratio, 0.3);
+}
+
 // Dead reckoning (no fixes) on the tight circle, at mu 0.8 and at 1.05 mu* (0.34; mu* = 0.325
 // for twisting, README): the drift after 20 s is printed for both. The issue expected it to be
 // measurably larger near mu*; MuJoCo's contact skids the same 0.02 m/s at both (peak lateral

@@ -29,7 +29,7 @@ void EstimatorConfig::validate(const SensorsConfig& sensors) const {
       {"vx_noise", vx_noise},         {"vy_noise", vy_noise},       {"pose_noise", pose_noise},
       {"encoder_slip", encoder_slip}, {"init_position", init_position},
       {"init_theta", init_theta},     {"init_velocity", init_velocity},
-      {"init_encoder_scale", init_encoder_scale}};
+      {"init_encoder_scale", init_encoder_scale}, {"wheel_bandwidth", wheel_bandwidth}};
   for (const auto& [key, v] : positive)
     if (!std::isfinite(v) || v <= 0.0) fail(key, "must be finite and > 0", v);
   if (!(gate > 0.0 && gate < 1.0)) fail("gate", "must be in (0, 1)", gate);

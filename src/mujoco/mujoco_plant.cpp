@@ -70,7 +70,9 @@ void MujocoPlant::start_ekf(const RobotParams& robot, const BodyState& initial,
                             const SensorsConfig& sensors, const EstimatorConfig& estimator,
                             const NominalScale& nominal) {
   suite_.emplace(m_.get(), file_, sensors);
-  suite_->start(d_.get());
+  const WheelObserverParams wheel{drive_.I_w, drive_.damping, estimator.wheel_bandwidth, 0.0, 0.0};
+  suite_->start(d_.get(), wheel,
+                rolling_wheel_speeds(drive_, {initial.v_x, initial.v_y, initial.v_theta}));
   const RobotParams believed = nominal_robot(robot, nominal);
   EkfModel model;
   model.d = believed.d, model.l = believed.l;
@@ -373,7 +375,7 @@ void MujocoPlant::advance(const Command& command, double duration) {
       d->time = static_cast<double>(steps_) * dt;
       apply_friction_map();
       mj_step1(m, d);
-      if (suite_) suite_->on_step(d, steps_, time(), *ekf_);
+      if (suite_) suite_->on_step(d, steps_, time(), tau, *ekf_);
       if (observer_) observer_(m, d);
     }
   } catch (const MujocoError& e) {
@@ -450,7 +452,8 @@ std::vector<std::string> MujocoPlant::extra_columns() const {
               "est_err_vx_mps",   "est_err_vy_mps",    "est_err_vtheta_mps", "sd_x_m",
               "sd_y_m",           "sd_theta_rad",      "sd_vx_mps",          "sd_vy_mps",
               "gyro_bias_radps",  "est_gyro_bias_radps", "accel_bias_mps2",  "est_accel_bias_mps2",
-              "est_encoder_scale", "nees",             "fixes_fused",       "fixes_gated",        "encoders_gated"});
+              "est_encoder_scale", "est_slip_left_mps", "est_slip_right_mps", "nees",
+              "fixes_fused",      "fixes_gated",       "encoders_gated"});
   return c;
 }
 
@@ -464,6 +467,9 @@ void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>&
   const Eigen::Matrix<double, 5, 5> P5 = P.topLeftCorner<5, 5>();
   const double nees = err.dot(P5.ldlt().solve(err));
   const FusionCounters& n = ekf_->counters();
+  const BodyState now = ekf_->current();  // what the torque map's next step sees
+  const Eigen::Vector2d slip_seen =  // rim minus ground speed [m/s]
+      drive_.r * (suite_->wheel_speeds() - rolling_wheel_speeds(drive_, {now.v_x, now.v_y, now.v_theta}));
   const double values[] = {e.p_WM.x(),
                            e.p_WM.y(),
                            e.theta,
@@ -489,6 +495,8 @@ void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>&
                            suite_->accel_bias(),
                            x[6],
                            x[7],
+                           slip_seen[0],
+                           slip_seen[1],
                            nees,
                            static_cast<double>(n.fixes_fused),
                            static_cast<double>(n.fixes_gated),

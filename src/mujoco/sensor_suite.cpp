@@ -75,14 +75,22 @@ EncoderCounts SensorSuite::read_encoders(const mjData* d, double t) const {
   return c;
 }
 
-void SensorSuite::on_step(const mjData* d, long long step, double t, EkfEstimator& estimator) {
+void SensorSuite::start(const mjData* d, WheelObserverParams wheel, const Eigen::Vector2d& omega0) {
+  counts_ = read_encoders(d, 0.0);
+  wheel.period = static_cast<double>(enc_steps_) * dt_;
+  wheel.step = encoder_.step();
+  wheels_.clear();
+  for (int side = 0; side < 2; ++side)
+    wheels_.emplace_back(wheel, counts_.counts[static_cast<std::size_t>(side)], omega0[side]);
+}
+
+void SensorSuite::on_step(const mjData* d, long long step, double t, const Eigen::Vector2d& tau,
+                          EkfEstimator& estimator) {
+  for (int side = 0; side < 2; ++side) wheels_[side].predict(tau[side], dt_);
   if (step % enc_steps_ == 0) {
-    const EncoderCounts c = read_encoders(d, t);
-    if (counts_.t < t)
-      for (int side = 0; side < 2; ++side)
-        wheel_speeds_[side] = static_cast<double>(c.counts[side] - counts_.counts[side]) *
-                              encoder_.step() / (t - counts_.t);
-    counts_ = c;
+    counts_ = read_encoders(d, t);
+    for (int side = 0; side < 2; ++side)
+      wheels_[side].correct(counts_.counts[static_cast<std::size_t>(side)]);
   }
   if (step % imu_steps_ != 0) return;
   const double T = imu_period();

@@ -2,7 +2,8 @@
 // The sensors of a real robot read from the model's MJCF sensors, with their noise models
 // (estimation/sensor_models.hpp) applied here, at their own rates, feeding the EKF
 // (estimation/ekf_estimator.hpp):
-//  - encoders: jointpos "left_angle", "right_angle", quantised, every encoder period;
+//  - encoders: jointpos "left_angle", "right_angle", quantised, every encoder period; the
+//    torque map's wheel speeds from a tracking observer of each (estimation/wheel_observer.hpp);
 //  - IMU: gyro "N_gyro" z and accelerometer "N_acc" y, every IMU period (each a filter step).
 //    MuJoCo computes the accelerometer in mj_step2, so after mj_step1 it holds the
 //    acceleration of the step just taken (the mean over the last 1 ms);
@@ -15,10 +16,12 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "skidpad/estimation/ekf_estimator.hpp"
 #include "skidpad/estimation/sensor_models.hpp"
 #include "skidpad/estimation/sensors_config.hpp"
+#include "skidpad/estimation/wheel_observer.hpp"
 
 namespace skidpad {
 
@@ -33,14 +36,19 @@ class SensorSuite {
   double imu_period() const { return imu_steps_ * dt_; }  // [s]
   // Latches the encoders at the current state (time t [s]).
   EncoderCounts read_encoders(const mjData* d, double t) const;
-  // At t = 0, before the first step: the encoders' first counts.
-  void start(const mjData* d) { counts_ = read_encoders(d, 0.0); }
+  // At t = 0, before the first step: the encoders' first counts; the wheel observers (their
+  // period and count step are filled in here) start at speeds omega0 [rad/s].
+  void start(const mjData* d, WheelObserverParams wheel, const Eigen::Vector2d& omega0);
   const EncoderCounts& counts() const { return counts_; }
 
-  // After the physics step that brought the state to step number `step` (time t [s]).
-  void on_step(const mjData* d, long long step, double t, EkfEstimator& estimator);
+  // After the physics step that brought the state to step number `step` (time t [s]) under
+  // wheel torques tau (left, right) [N m].
+  void on_step(const mjData* d, long long step, double t, const Eigen::Vector2d& tau,
+               EkfEstimator& estimator);
 
-  Eigen::Vector2d wheel_speeds() const { return wheel_speeds_; }  // last count rate [rad/s]
+  Eigen::Vector2d wheel_speeds() const {  // the observers' [rad/s]
+    return {wheels_[0].speed(), wheels_[1].speed()};
+  }
   double gyro_bias() const { return gyro_.bias(); }    // true bias now [rad/s]
   double accel_bias() const { return accel_.bias(); }  // [m/s^2]
   GaussianSource& noise() { return noise_; }
@@ -56,7 +64,7 @@ class SensorSuite {
   GaussianSource noise_;
   KalibrAxis gyro_, accel_;
   EncoderCounts counts_;
-  Eigen::Vector2d wheel_speeds_ = Eigen::Vector2d::Zero();
+  std::vector<WheelObserver> wheels_;  // left, right
   long long imu_ticks_ = 0;
 };
 
