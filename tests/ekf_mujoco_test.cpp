@@ -79,13 +79,19 @@ TEST(EkfOnMujoco, FieldAndLabTrackThePaperCircle) {
 // cascade's traction control on the field sensors: it reads the slip as the wheel observers'
 // rim speeds minus the EKF's ground speed. Before the observers (1 ms count differences,
 // steps of 0.54 m/s at the rim) the tight circle was lost (RMS 4.6 m; oracle 0.40 mm).
-// Measured: tight circle 5.7 mm (traction off 5.7), paper circle 5.3 mm, ice patch max 7.4 cm
-// with peak slip ratio 0.11 (without traction the field robot loses the ice patch: 4.6 m).
+// The observers take the torque that makes a gripping wheel follow the body, the applied one
+// once the seen slip leaves half the band. Measured: tight circle 5.7 mm (traction off 5.7),
+// paper circle 5.3 mm, ice patch max ~7 cm (without traction the field robot loses it: 4.6 m);
+// at mu 0.4 field 5.7 mm, lab 0.57 mm.
 TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
   const std::string cascade = "controller.type=\"cascade\"", field = "sensors.profile=\"field\"";
   const Outcome tight = run(scenario("tight-circle", {cascade, field}));
   const Outcome paper = run(scenario("paper-circle", paper_circle({cascade, field})));
   const Outcome ice = run(scenario("ice-patch", {cascade, field}));
+  // Near the limit (mu 0.4, 1.2 mu*): with the free-wheel observer alone both were lost.
+  const Outcome near_field = run(scenario("tight-circle", {cascade, field, "mujoco.mu=0.4"}));
+  const Outcome near_lab =
+      run(scenario("tight-circle", {cascade, "sensors.profile=\"lab\"", "mujoco.mu=0.4"}));
   double slip_ratio = 0.0;
   for (const char* side : {"peak_slip_ratio_left", "peak_slip_ratio_right"})
     slip_ratio = std::max(slip_ratio, ice.m.plant.at(side));
@@ -93,6 +99,10 @@ TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
               "m, ice patch max %.3g m, peak slip ratio %.3g\n",
               tight.m.position.rms_settled, paper.m.position.rms_settled, ice.m.position.max,
               slip_ratio);
+  std::printf("cascade, tight circle at mu 0.4: field %.3g m, lab %.3g m\n",
+              near_field.m.position.rms_settled, near_lab.m.position.rms_settled);
+  EXPECT_LE(near_field.m.position.rms_settled, 0.02);
+  EXPECT_LE(near_lab.m.position.rms_settled, 0.02);
   EXPECT_LE(tight.m.position.rms_settled, 0.02);
   EXPECT_LE(paper.m.position.rms_settled, 0.015);
   EXPECT_LE(ice.m.position.max, 0.2);

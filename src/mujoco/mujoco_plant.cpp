@@ -29,6 +29,25 @@ constexpr int fatal_warnings[] = {mjWARN_INERTIA, mjWARN_CONTACTFULL, mjWARN_CNS
 Eigen::Quaterniond quat(const mjtNum* q) { return {q[0], q[1], q[2], q[3]}; }
 Eigen::Vector3d vec(const mjtNum* v) { return {v[0], v[1], v[2]}; }
 
+// The torques the wheel observers (sensor_suite.hpp) take as input [N m], given the applied
+// ones, the estimate s and the observers' speeds omega [rad/s]. A gripping wheel follows the
+// body: the torque that gives it the wheel acceleration the applied torques give the body. A
+// slipping one (seen slip beyond half the traction band) spins freely under tau.
+Eigen::Vector2d observer_torques(const DriveParams& p, const SlipControlGains& g,
+                                 const Eigen::Vector2d& tau, const DriveState& s,
+                                 const Eigen::Vector2d& omega) {
+  const Eigen::Vector2d a = body_accelerations(p, s, omega, tau);
+  const Eigen::Vector2d grip =
+      p.I_w * rolling_wheel_speeds(p, {0.0, a.x(), a.y()}) + p.damping * omega;
+  const Eigen::Vector2d v_g = p.r * rolling_wheel_speeds(p, s);  // [m/s]
+  Eigen::Vector2d out;
+  for (int i = 0; i < 2; ++i) {
+    const double band = g.slip_max * std::max(std::abs(v_g[i]), g.v_min);  // [m/s]
+    out[i] = std::abs(p.r * omega[i] - v_g[i]) > 0.5 * band ? tau[i] : grip[i];
+  }
+  return out;
+}
+
 }  // namespace
 
 MujocoPlant::MujocoPlant(const MujocoConfig& config, const RobotParams& robot,
@@ -375,7 +394,13 @@ void MujocoPlant::advance(const Command& command, double duration) {
       d->time = static_cast<double>(steps_) * dt;
       apply_friction_map();
       mj_step1(m, d);
-      if (suite_) suite_->on_step(d, steps_, time(), tau, *ekf_);
+      if (suite_) {
+        const BodyState b = ekf_->current();
+        suite_->on_step(d, steps_, time(),
+                        observer_torques(drive_, config_.traction_gains, tau,
+                                         {b.v_x, b.v_y, b.v_theta}, suite_->wheel_speeds()),
+                        *ekf_);
+      }
       if (observer_) observer_(m, d);
     }
   } catch (const MujocoError& e) {
