@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "skidpad/control/kanayama.hpp"
+#include "skidpad/control/sliding_mode_controllers.hpp"
 
 namespace skidpad {
 namespace {
@@ -48,6 +50,31 @@ TEST(AccelerationBound, BoundedLawKeepsItsNameAndLevelAndRateLimitsSetPoints) {
     EXPECT_NEAR(v - previous, 0.01 * 0.981, 1e-12);
     previous = v;
   }
+}
+
+TEST(AccelerationBound, Qc3sIntegratorHoldsOnceTheBoundCutsItsJerk) {
+  // At rest with the reference at 1 m/s, qc3 ramps w~ by te alpha = 0.4 m/s^3 a sample. At
+  // mu_design 0.01 the bound cuts the jerk once te |w~| (both channels' share) exceeds
+  // 0.0981 m/s^2, at w~ = 4 here, before 9.8 at the latest: from then on its integrator
+  // holds; alone it goes on to 40.
+  const RobotParams robot;
+  const std::array<Qc3Gains, 2> gains{};
+  Qc3Controller alone(SlidingGains{}, gains, 0.01, robot);
+  AccelerationBounded bounded(std::make_unique<Qc3Controller>(SlidingGains{}, gains, 0.01, robot),
+                              AccelerationBound{0.01}, 0.01, robot);
+  ControllerInput in;
+  in.ref.v_yr = 1.0;
+  double w_alone = 0.0, w_bounded = 0.0;
+  std::vector<double> held;
+  for (int k = 0; k < 100; ++k) {
+    w_alone = alone.step(in).w_tilde.x();
+    w_bounded = bounded.step(in).w_tilde.x();
+    if (k >= 50) held.push_back(w_bounded);
+  }
+  EXPECT_NEAR(w_alone, 40.0, 1e-9);
+  EXPECT_GT(w_bounded, 0.0);
+  EXPECT_LT(w_bounded, 10.0);
+  for (double w : held) EXPECT_EQ(w, w_bounded);
 }
 
 }  // namespace

@@ -81,6 +81,19 @@ TEST(CascadeMujoco, TractionControlKeepsTwistingOnThePathOverTheIce) {
   EXPECT_GT(peak_slip_ratio(without.metrics), 1.0);
 }
 
+TEST(CascadeMujoco, TractionControlKeepsQc3OnThePathOverTheIce) {
+  // qc3's w~ integrator winds up while the wheels are held at the slip bound unless it takes
+  // the plant's shortfall (conditional integration). Measured: max 43.8 mm, RMS after 12 s
+  // 7.6 mm, slip ratio 0.091 with traction and anti-windup (2.2 m RMS, lost, without the
+  // anti-windup); without traction qc3 tips over on the patch.
+  const Outcome with = run("ice-patch", "qc3", {"mujoco.traction.enabled=true"});
+  std::printf("qc3 on the ice with traction: max %.4g m, RMS after settling %.3g m\n",
+              with.metrics.position.max, with.metrics.position.rms_settled);
+  EXPECT_LT(with.metrics.position.max, 0.1);
+  EXPECT_LT(with.metrics.position.rms_settled, 0.025);
+  EXPECT_LT(peak_slip_ratio(with.metrics), 0.3);
+}
+
 TEST(CascadeMujoco, KeepsTheSlidingModesAccuracy) {
   // Measured RMS after settling: slalom 0.87 mm (twisting 0.78, Kanayama 17.2), slope
   // 0.26 mm (0.18, 1.05), paper circle at mu = 0.8 0.075 mm (twisting 0.43).

@@ -119,6 +119,7 @@ TEST(MujocoPlant, TorqueMappingRealisesCommandedAccelerations) {
   double error = 0.0, largest = 0.0;  // [m/s^2]
   for (int k = 0; k < 300; ++k) {
     plant.advance(gentle(plant.time()), te);
+    EXPECT_FALSE(plant.realised_jerk().has_value());  // every command met
     const Eigen::Vector2d a_true(plant.truth().a_y, plant.truth().a_theta);
     error = std::max(error, (a_true - plant.commanded_acceleration()).cwiseAbs().maxCoeff());
     largest = std::max(largest, plant.commanded_acceleration().cwiseAbs().maxCoeff());
@@ -143,6 +144,9 @@ TEST(MujocoPlant, SaturationHoldsTheLimitWithoutWindUp) {
               plant.commanded_acceleration().x(), a_limit, plant.truth().a_y);
   EXPECT_NEAR(plant.commanded_acceleration().x(), a_limit, 0.01);
   EXPECT_NEAR(plant.truth().a_y, a_limit, 0.05);
+  // The controller is told: held at the limit, the jerk realised is about 0, not 50.
+  ASSERT_TRUE(plant.realised_jerk().has_value());
+  EXPECT_LT(std::abs(plant.realised_jerk()->x()), 1.0);
   // Reversing the command leaves the limit at once: no wound-up integrator to unwind.
   plant.advance(jerk(-50.0, 0.0), te);
   EXPECT_LT(plant.torques().x(), config.torque_limit - 1.0);

@@ -125,6 +125,26 @@ void expect_invalid(const Qc3Gains& g, double C, const std::string& start) {
   }
 }
 
+TEST(Qc3, AntiWindupStopsTheIntegratorOnlyInTheDirectionTheActuatorCannotGo) {
+  // Far from the origin the law pushes w~ down (u = -alpha); a shortfall of the same sign as
+  // u (the plant realised less of it) holds w~, one of the other sign or none lets it move.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-1.0, 1.0);
+  const Qc3Gains g;  // alpha 40
+  for (int i = 0; i < 1000; ++i) {
+    const double s = x(rng), ds = x(rng), w0 = 10.0 * x(rng), shortfall = 5.0 * x(rng);
+    Qc3 free(g), limited(g);
+    free.reset(s, ds, w0);
+    limited.reset(s, ds, w0);
+    const double w_free = free.step(s, ds, 0.01), w_limited = limited.step(s, ds, 0.01, shortfall);
+    const double du = w_free - w0;  // te u
+    if (du * shortfall > 0.0)
+      EXPECT_EQ(w_limited, w0) << s << " " << ds << " " << shortfall;
+    else
+      EXPECT_EQ(w_limited, w_free) << s << " " << ds << " " << shortfall;
+  }
+}
+
 TEST(Qc3, ValidateNamesTheViolatedCondition) {
   EXPECT_NO_THROW(Qc3Gains{}.validate("controller.qc3", 1.5));
   EXPECT_NO_THROW(Qc3Gains{}.validate("controller.qc3", 10.0));

@@ -74,5 +74,25 @@ TEST(SweepBasin, FigureTicksTheValuesAsGivenAndShadesConvergence) {
   EXPECT_EQ(gp.find("$not3 using"), std::string::npos);
 }
 
+TEST(SweepBasin, LongValuesAreTickedToFourDigits) {
+  // initial.theta=-1.5707963267948966:1.5707963267948966:3 as a user writes pi/2.
+  const SweepGrid g({0.8}, {{"controller.type", {"cascade"}},
+                            {"initial.theta", {"-1.5707963267948966", "0", "1.5707963267948966"}},
+                            {"initial.x", {"-1", "1"}}});
+  std::vector<SweepRow> rs;
+  for (std::size_t p = 0; p < g.size(); ++p) {
+    SweepRow r;
+    r.group = g.group_of(p);
+    r.point = p;
+    r.mu = g.mu_of(p);
+    r.controller = "cascade";
+    r.status = Status::ok;
+    r.convergence_time = 1.0;
+    rs.push_back(r);
+  }
+  const std::string gp = basin_figure_script(make_basin(g, rs), "basin.png");
+  EXPECT_NE(gp.find("set xtics ('-1.571' 0, '0' 1, '1.571' 2)"), std::string::npos) << gp;
+}
+
 }  // namespace
 }  // namespace skidpad

@@ -106,7 +106,8 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
       result.failure = *away + " at t = " + decimal_text(ref.t, 1e-9) + " s";
       break;
     }
-    const ControllerOutput out = controller->step({ref.t, plant->measure(), ref});
+    const ControllerOutput out =
+        controller->step({ref.t, plant->measure(), ref, plant->realised_jerk()});
     row = {ref.t,          truth.p_WM.x(),      truth.p_WM.y(),      truth.theta,
            ref.p_WMr.x(),  ref.p_WMr.y(),       ref.theta_r,         e.x,
            e.y,            e.theta,             e.v_x,               e.v_y,

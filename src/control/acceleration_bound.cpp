@@ -32,13 +32,17 @@ AccelerationBounded::AccelerationBounded(std::unique_ptr<Controller> law,
 }
 
 ControllerOutput AccelerationBounded::do_step(const ControllerInput& in) {
-  ControllerOutput out = law_->step(in);
+  ControllerInput law_in = in;  // the law realised what the bound let through (anti-windup)
+  if (!in.realised_jerk && bounded_ != raw_) law_in.realised_jerk = bounded_;
+  ControllerOutput out = law_->step(law_in);
   const double h = 0.5 * robot_.track, l = robot_.l;
   const double omega = in.body.v_theta / l;  // [rad/s]
   Eigen::Vector2d& u = out.command.u;
   if (out.command.level == CommandLevel::jerk) {
     const Eigen::Vector2d a(in.body.a_y, in.body.a_theta);  // [m/s^2]
+    raw_ = u;
     u = (bound_acceleration(bound_, h, l, in.body.v_y, omega, a + te_ * u) - a) / te_;
+    bounded_ = u;
   } else {
     if (!started_) previous_ = {in.body.v_y, in.body.v_theta};
     const Eigen::Vector2d rate = (u - previous_) / te_;  // [m/s^2]

@@ -124,6 +124,7 @@ ControllerOutput CascadeController::do_step(const ControllerInput& in) {
   if (qc3_ && !started_)
     for (int i = 0; i < 2; ++i) (*qc3_)[i].reset(s(i), ds(i));
   started_ = true;
+  const Eigen::Vector2d shortfall = jerk_shortfall(in, last_u_);  // qc3's anti-windup
   for (int i = 0; i < 2; ++i) {
     switch (gains_.inner) {
       case CascadeInner::twisting:
@@ -133,7 +134,7 @@ ControllerOutput CascadeController::do_step(const ControllerInput& in) {
         out.w_tilde(i) = twisting_implicit(gains_.twisting[i], s(i), ds(i), te_);
         break;
       case CascadeInner::qc3:
-        out.w_tilde(i) = (*qc3_)[i].step(s(i), ds(i), te_);
+        out.w_tilde(i) = (*qc3_)[i].step(s(i), ds(i), te_, shortfall(i));
         break;
       case CascadeInner::super_twisting:
         out.w_tilde(i) = (*super_twisting_)[i].step(s(i), ds(i), te_);
@@ -142,6 +143,7 @@ ControllerOutput CascadeController::do_step(const ControllerInput& in) {
   }
   out.command.level = CommandLevel::jerk;
   out.command.u = out.w_tilde + r.ddv;  // s'' = u - d2v*/dt2
+  last_u_ = out.command.u;
   return out;
 }
 

@@ -58,13 +58,14 @@ void Qc3::reset(double s0, double ds0, double w0) {
   w_ = w0;
 }
 
-double Qc3::step(double s, double ds, double te) {
+double Qc3::step(double s, double ds, double te, double shortfall) {
   if (gains_.derivatives == Qc3Derivatives::model) {
     estimate_ << s, ds, diff_.update(ds, te)(1);
   } else {
     estimate_ = diff_.update(s, te);
   }
-  w_ += te * qc3(gains_.alpha, estimate_(0), estimate_(1), estimate_(2));
+  const double u = qc3(gains_.alpha, estimate_(0), estimate_(1), estimate_(2));
+  if (!(u * shortfall > 0.0)) w_ += te * u;
   return w_;
 }
 

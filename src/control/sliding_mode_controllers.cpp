@@ -52,9 +52,12 @@ ControllerOutput Qc3Controller::do_step(const ControllerInput& in) {
     for (int i = 0; i < 2; ++i) law_[i].reset(sl.s(i), sl.ds(i));
     started_ = true;
   }
-  const Eigen::Vector2d w(law_[0].step(sl.s(0), sl.ds(0), te_),
-                          law_[1].step(sl.s(1), sl.ds(1), te_));
-  return jerk_output(sl, w, in.ref);
+  const Eigen::Vector2d shortfall = jerk_shortfall(in, last_u_);
+  const Eigen::Vector2d w(law_[0].step(sl.s(0), sl.ds(0), te_, shortfall(0)),
+                          law_[1].step(sl.s(1), sl.ds(1), te_, shortfall(1)));
+  ControllerOutput out = jerk_output(sl, w, in.ref);
+  last_u_ = out.command.u;
+  return out;
 }
 
 SuperTwistingController::SuperTwistingController(const SlidingGains& sliding,

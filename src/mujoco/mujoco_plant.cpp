@@ -207,6 +207,7 @@ void MujocoPlant::place(const BodyState& initial) {
   d->time = 0.0;
   steps_ = 0;
   a_c_ = {initial.a_y, initial.a_theta};
+  realised_jerk_.reset();
   theta_truth_ = initial.theta;
   apply_friction_map();
   mj_step1(m, d);
@@ -336,10 +337,12 @@ Eigen::Vector2d MujocoPlant::torques_for(const Command& command, const DriveStat
     const Eigen::Vector2d tau =
         wheel_torques(drive_, s, omega, a_c_ + 0.5 * dt * command.u);
     const Eigen::Vector2d held = realisable(tau, s, omega, dt);
-    if (held == tau)
+    if (held == tau) {
       a_c_ += dt * command.u;
-    else
+    } else {
       a_c_ = body_accelerations(drive_, s, omega, held);  // anti-windup
+      jerk_limited_ = true;
+    }
     return held;
   }
   const Eigen::Vector2d error =
@@ -375,6 +378,8 @@ void MujocoPlant::advance(const Command& command, double duration) {
                                 " s)");
   const long long n = std::llround(duration / dt);
   Eigen::Vector3d force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  const Eigen::Vector2d a_start = a_c_;  // [m/s^2]
+  jerk_limited_ = false;
   WarningCapture warnings;
   try {
     for (long long k = 0; k < n; ++k) {
@@ -409,6 +414,8 @@ void MujocoPlant::advance(const Command& command, double duration) {
   if (const std::string w = new_fatal_warning(warnings); !w.empty())
     throw PlantDiverged("mujoco: the simulation is no longer valid: " + w);
   for (int side = 0; side < 2; ++side) contact_force_[side] = force[side] / static_cast<double>(n);
+  realised_jerk_.reset();
+  if (jerk_limited_) realised_jerk_ = (a_c_ - a_start) / duration;
   if (ekf_)
     measured_ = ekf_->sample(duration);
   else

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <set>
 #include <sstream>
@@ -69,12 +70,18 @@ void header(std::ostream& gp, const std::string& png, int width, int height) {
 const char* const basin_colours[] = {"#e69f00", "#cc79a7", "#d55e00", "#555555"};
 
 // "set xtics ('-1.2' 0, '-0.6' 2, ...)": the values as given at their cell indices, at most
-// about ten labelled.
+// about ten labelled; numbers written with more than 6 characters are shown to 4 digits.
 std::string tics(const char* axis, const std::vector<std::string>& values) {
   const std::size_t every = (values.size() + 9) / 10;
   std::string t = std::string("set ") + axis + "tics (";
-  for (std::size_t i = 0; i < values.size(); i += every)
-    t += (i ? ", " : "") + quote(values[i]) + " " + std::to_string(i);
+  for (std::size_t i = 0; i < values.size(); i += every) {
+    const std::string& v = values[i];
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const bool number = !v.empty() && *end == '\0';
+    t += (i ? ", " : "") + quote(number && v.size() > 6 ? short_number(x) : v) + " " +
+         std::to_string(i);
+  }
   return t + ")\n";
 }
 

@@ -9,7 +9,8 @@
 // (the two wheels' conditions together). A commanded acceleration outside is scaled back onto
 // the boundary, keeping its direction. Jerk-level commands bound the acceleration they lead
 // to after one sample, a + te u; velocity-level commands bound the change of the set-point
-// over one sample.
+// over one sample. A jerk command the bound cut reaches the law as realised (its anti-windup)
+// when the plant met the bounded one.
 
 #include <memory>
 
@@ -47,6 +48,8 @@ class AccelerationBounded final : public Controller {
   const double te_;  // [s]
   const RobotParams robot_;
   Eigen::Vector2d previous_ = Eigen::Vector2d::Zero();  // last velocity set-point [m/s]
+  // The law's last jerk command and what the bound let through [m/s^3].
+  Eigen::Vector2d raw_ = Eigen::Vector2d::Zero(), bounded_ = Eigen::Vector2d::Zero();
   bool started_ = false;
 };
 

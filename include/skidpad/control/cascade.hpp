@@ -95,6 +95,7 @@ class CascadeController final : public Controller {
   std::optional<std::array<Qc3, 2>> qc3_;
   std::optional<std::array<SuperTwisting, 2>> super_twisting_;
   bool started_ = false;  // qc3's differentiators start from the first sample
+  Eigen::Vector2d last_u_ = Eigen::Vector2d::Zero();  // the last command [m/s^3]
 };
 
 }  // namespace skidpad

@@ -3,6 +3,7 @@
 // the reference to a command held (zero-order) until the next sample.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "skidpad/core/body_state.hpp"
@@ -25,6 +26,10 @@ struct ControllerInput {
   double t = 0.0;         // sample time [s]
   BodyState body;         // measured or estimated robot state
   ReferenceSample ref;    // reference at t
+  // When the plant's torque map could not realise the previous jerk-level command (torque
+  // or traction limit): the mean jerk it realised instead over the previous period [m/s^3].
+  // qc3 (inner or alone) takes it as its integrator's anti-windup; none when it was met.
+  std::optional<Eigen::Vector2d> realised_jerk;
 };
 
 struct ControllerOutput {
@@ -32,6 +37,12 @@ struct ControllerOutput {
   Eigen::Vector2d w_tilde = Eigen::Vector2d::Zero();  // auxiliary input w~ [m/s^3]
   SlidingState sliding;   // the sliding variables the law acted on (zero if none)
 };
+
+// What the plant fell short of the previous jerk command `last_u` by, per channel [m/s^3]:
+// last_u - realised jerk, zero when it met the command.
+inline Eigen::Vector2d jerk_shortfall(const ControllerInput& in, const Eigen::Vector2d& last_u) {
+  return in.realised_jerk ? Eigen::Vector2d(last_u - *in.realised_jerk) : Eigen::Vector2d::Zero();
+}
 
 class Controller {
  public:

@@ -49,7 +49,9 @@ class Qc3 {
   // Takes the samples s(t_k) [m/s] and ds/dt(t_k) [m/s^2] (the differentiator source ignores
   // ds) and returns w~ [m/s^3] to hold over [t_k, t_k + te):
   // w~(t_k) = w~(t_(k-1)) + te u(t_k), u from the estimates at t_k.
-  double step(double s, double ds, double te);
+  // Anti-windup (conditional integration): when the plant realised the last output less
+  // `shortfall` [m/s^3] (a torque or traction limit), w~ does not move further that way.
+  double step(double s, double ds, double te, double shortfall = 0.0);
 
   const Differentiator::Vector& estimate() const { return estimate_; }  // (s, s', s'') at t_k
   double w_tilde() const { return w_; }

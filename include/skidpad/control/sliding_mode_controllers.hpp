@@ -43,6 +43,7 @@ class Qc3Controller final : public Controller {
   const RobotParams robot_;
   std::array<Qc3, 2> law_;
   bool started_ = false;  // the differentiators start from the first sample
+  Eigen::Vector2d last_u_ = Eigen::Vector2d::Zero();  // the last command [m/s^3]
 };
 
 class SuperTwistingController final : public Controller {

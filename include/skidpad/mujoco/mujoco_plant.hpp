@@ -83,6 +83,7 @@ class MujocoPlant final : public Plant {
   std::optional<SupportModel> support() const override { return support_; }
   const DriveParams& drive() const { return drive_; }
   Eigen::Vector2d commanded_acceleration() const { return a_c_; }  // a_c [m/s^2]
+  std::optional<Eigen::Vector2d> realised_jerk() const override { return realised_jerk_; }
   Eigen::Vector2d torques() const;                 // applied (left, right) [N m]
   Eigen::Vector2d wheel_mu() const { return mu_; }  // friction map at the wheels [-]
 
@@ -126,6 +127,8 @@ class MujocoPlant final : public Plant {
   // State beyond MuJoCo's.
   long long steps_ = 0;
   Eigen::Vector2d a_c_ = Eigen::Vector2d::Zero();          // commanded accelerations [m/s^2]
+  bool jerk_limited_ = false;  // a jerk command was limited in this advance
+  std::optional<Eigen::Vector2d> realised_jerk_;           // of the last advance [m/s^3]
   Eigen::Vector2d pi_integral_ = Eigen::Vector2d::Zero();  // velocity PI [rad]
   Eigen::Vector2d mu_ = Eigen::Vector2d::Zero();           // friction at the wheels [-]
   // Mean ground force on each wheel over the last advance, world [N].

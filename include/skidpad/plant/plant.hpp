@@ -27,6 +27,9 @@ class Plant {
   virtual BodyState truth() const = 0;    // the true state, for logs and metrics
   // Holds the command for `duration` [s] (a whole number of the plant's own steps).
   virtual void advance(const Command& command, double duration) = 0;
+  // When the last advance() could not realise its jerk-level command (torque or traction
+  // limit): the mean jerk it realised instead [m/s^3]; none when it met the command.
+  virtual std::optional<Eigen::Vector2d> realised_jerk() const { return std::nullopt; }
 
   // Plant-specific log columns ("name_unit"), and their values now, in that order.
   virtual std::vector<std::string> extra_columns() const { return {}; }
