@@ -74,10 +74,13 @@ TEST(SweepBasin, FigureTicksTheValuesAsGivenAndShadesConvergence) {
   EXPECT_EQ(gp.find("$not3 using"), std::string::npos);
 }
 
-TEST(SweepBasin, LongValuesAreTickedToFourDigits) {
-  // initial.theta=-1.5707963267948966:1.5707963267948966:3 as a user writes pi/2.
+TEST(SweepBasin, LongValuesAreTickedToFourDigitsAndAtMostFiveLabels) {
+  // initial.theta=-1.5707963267948966:1.5707963267948966:9 as a user writes pi/2.
   const SweepGrid g({0.8}, {{"controller.type", {"cascade"}},
-                            {"initial.theta", {"-1.5707963267948966", "0", "1.5707963267948966"}},
+                            {"initial.theta",
+                             {"-1.5707963267948966", "-1.1780972450961724", "-0.7853981633974483",
+                              "-0.39269908169872414", "0", "0.39269908169872414",
+                              "0.7853981633974483", "1.1780972450961724", "1.5707963267948966"}},
                             {"initial.x", {"-1", "1"}}});
   std::vector<SweepRow> rs;
   for (std::size_t p = 0; p < g.size(); ++p) {
@@ -91,7 +94,10 @@ TEST(SweepBasin, LongValuesAreTickedToFourDigits) {
     rs.push_back(r);
   }
   const std::string gp = basin_figure_script(make_basin(g, rs), "basin.png");
-  EXPECT_NE(gp.find("set xtics ('-1.571' 0, '0' 1, '1.571' 2)"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set xtics ('-1.571' 0, '-0.7854' 2, '0' 4, '0.7854' 6, '1.571' 8)"),
+            std::string::npos)
+      << gp;
+  EXPECT_NE(gp.find("set ytics ('-1' 0, '1' 1)"), std::string::npos) << gp;
 }
 
 }  // namespace

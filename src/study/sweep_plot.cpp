@@ -70,18 +70,23 @@ void header(std::ostream& gp, const std::string& png, int width, int height) {
 const char* const basin_colours[] = {"#e69f00", "#cc79a7", "#d55e00", "#555555"};
 
 // "set xtics ('-1.2' 0, '-0.6' 2, ...)": the values as given at their cell indices, at most
-// about ten labelled; numbers written with more than 6 characters are shown to 4 digits.
+// about ten labelled; numbers written with more than 6 characters are shown to 4 digits, and
+// then at most about five are labelled, so that the labels fit a panel.
 std::string tics(const char* axis, const std::vector<std::string>& values) {
-  const std::size_t every = (values.size() + 9) / 10;
-  std::string t = std::string("set ") + axis + "tics (";
-  for (std::size_t i = 0; i < values.size(); i += every) {
-    const std::string& v = values[i];
+  std::vector<std::string> labels;
+  bool long_labels = false;
+  for (const std::string& v : values) {
     char* end = nullptr;
     const double x = std::strtod(v.c_str(), &end);
-    const bool number = !v.empty() && *end == '\0';
-    t += (i ? ", " : "") + quote(number && v.size() > 6 ? short_number(x) : v) + " " +
-         std::to_string(i);
+    const bool shorten = !v.empty() && *end == '\0' && v.size() > 6;
+    labels.push_back(shorten ? short_number(x) : v);
+    long_labels = long_labels || labels.back().size() > 4;
   }
+  const std::size_t most = long_labels ? 5 : 10;
+  const std::size_t every = (values.size() + most - 1) / most;
+  std::string t = std::string("set ") + axis + "tics (";
+  for (std::size_t i = 0; i < values.size(); i += every)
+    t += (i ? ", " : "") + quote(labels[i]) + " " + std::to_string(i);
   return t + ")\n";
 }
 
