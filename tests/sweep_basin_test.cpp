@@ -82,18 +82,7 @@ TEST(SweepBasin, LongValuesAreTickedToFourDigitsAndAtMostFiveLabels) {
                               "-0.39269908169872414", "0", "0.39269908169872414",
                               "0.7853981633974483", "1.1780972450961724", "1.5707963267948966"}},
                             {"initial.x", {"-1", "1"}}});
-  std::vector<SweepRow> rs;
-  for (std::size_t p = 0; p < g.size(); ++p) {
-    SweepRow r;
-    r.group = g.group_of(p);
-    r.point = p;
-    r.mu = g.mu_of(p);
-    r.controller = "cascade";
-    r.status = Status::ok;
-    r.convergence_time = 1.0;
-    rs.push_back(r);
-  }
-  const std::string gp = basin_figure_script(make_basin(g, rs), "basin.png");
+  const std::string gp = basin_figure_script(make_basin(g, rows(g)), "basin.png");
   EXPECT_NE(gp.find("set xtics ('-1.571' 0, '-0.7854' 2, '0' 4, '0.7854' 6, '1.571' 8)"),
             std::string::npos)
       << gp;
