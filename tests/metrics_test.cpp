@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace skidpad {
@@ -120,6 +122,61 @@ TEST(MetricsAccumulator, ALogThatLeavesTheBallAtTheEndNeverConverges) {
   run.log = synthetic_log(4.0, [](const std::string&, long) { return 0.0; });
   EXPECT_EQ(compute_metrics(run, MetricsConfig{}, kTe).convergence_time, 0.0);
 
+}
+
+// The high-frequency columns spilled to a file in blocks of any size give the numbers of
+// the columns held in memory, to the bit, and the same as high_frequency_power on them.
+TEST(MetricsAccumulator, SpilledColumnsGiveTheBitsOfTheInMemoryOnes) {
+  std::mt19937 rng(12);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<std::vector<double>> columns(4);
+  RunResult run;
+  run.log = synthetic_log(30.0, [&](const std::string& c, long k) {
+    const double t = static_cast<double>(k) * kTe;
+    const double x = std::sin(0.7 * t) + 0.1 * noise(rng);
+    const char* names[] = {"w1_tilde_mps3", "w2_tilde_mps3", "tau_left_Nm", "tau_right_Nm"};
+    for (int i = 0; i < 4; ++i)
+      if (c == names[i]) return columns[static_cast<std::size_t>(i)].emplace_back(x + i);
+    return c == "omega_left_radps" ? 1.0 : 0.0;
+  });
+  MetricsConfig config;
+  config.settle_time = 12.0;
+  auto metrics = [&](std::size_t block) {
+    MetricsAccumulator acc(config, kTe, block);
+    run.log.replay(acc);
+    return acc.finish(run);
+  };
+  const Metrics memory = metrics(MetricsAccumulator::default_spill_block);  // 3001 rows
+  EXPECT_EQ(memory.w_hf_power,
+            high_frequency_power(columns[0], kTe, hf_cutoff) +
+                high_frequency_power(columns[1], kTe, hf_cutoff));
+  EXPECT_EQ(memory.plant.at("torque_hf_power_N2m2"),
+            high_frequency_power(columns[2], kTe, hf_cutoff) +
+                high_frequency_power(columns[3], kTe, hf_cutoff));
+  for (std::size_t block : {1u, 7u, 64u, 1000u, 3000u, 3001u}) {
+    SCOPED_TRACE(block);
+    const Metrics spilled = metrics(block);
+    EXPECT_EQ(spilled.w_hf_power, memory.w_hf_power);
+    EXPECT_EQ(spilled.w_hf_power_settled, memory.w_hf_power_settled);
+    EXPECT_EQ(spilled.plant, memory.plant);
+  }
+}
+
+TEST(MetricsAccumulator, AnUnwritableTemporaryDirectoryIsNamedInTheError) {
+  RunResult run;
+  run.log = synthetic_log(1.0, [](const std::string&, long k) { return k % 2 ? 1.0 : 0.0; });
+  const char* old = std::getenv("TMPDIR");
+  const std::string kept = old ? old : "";
+  setenv("TMPDIR", "/nonexistent/skidpad", 1);
+  MetricsAccumulator acc(MetricsConfig{}, kTe, 16);
+  try {
+    run.log.replay(acc);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/skidpad/skidpad-metrics-"),
+              std::string::npos) << e.what();
+  }
+  if (old) setenv("TMPDIR", kept.c_str(), 1); else unsetenv("TMPDIR");
 }
 
 // compute_metrics on a synthetic log whose every figure is known in closed form: 10 s at

@@ -1,10 +1,18 @@
 #include "skidpad/app/metrics.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <span>
 #include <stdexcept>
+#include <utility>
 
 namespace skidpad {
 namespace {
@@ -52,23 +60,127 @@ struct TvSum {
 
 bool below_nyquist(double cutoff, double te) { return cutoff > 0.0 && cutoff * 2.0 * te < 1.0; }
 
+// A column of doubles held in memory up to `block` values and beyond that in an unlinked
+// temporary file, written and read a block at a time: its memory is bounded whatever its
+// length.
+class Column {
+ public:
+  explicit Column(std::size_t block) : block_(block) {}
+  // All in memory.
+  explicit Column(std::vector<double> values)
+      : block_(std::numeric_limits<std::size_t>::max()),
+        buffer_(std::move(values)),
+        size_(buffer_.size()) {}
+
+  Column(Column&& other) noexcept { *this = std::move(other); }
+  Column& operator=(Column&& other) noexcept {
+    if (fd_ >= 0) ::close(fd_);
+    block_ = other.block_, buffer_ = std::move(other.buffer_), size_ = other.size_;
+    fd_ = std::exchange(other.fd_, -1);
+    return *this;
+  }
+  ~Column() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+
+  std::size_t size() const { return size_; }
+  std::size_t block() const { return block_; }
+  void push_back(double x) {
+    buffer_.push_back(x);
+    ++size_;
+    if (buffer_.size() >= block_) spill();
+  }
+  // Values [first, first + out.size()).
+  void read(std::size_t first, std::span<double> out) {
+    if (fd_ < 0) return void(std::copy_n(buffer_.begin() + offset(first), out.size(), out.begin()));
+    spill();
+    transfer(first, out.data(), out.size_bytes(), false);
+  }
+  // Overwrites values [first, first + in.size()).
+  void write(std::size_t first, std::span<const double> in) {
+    if (fd_ < 0) return void(std::copy(in.begin(), in.end(), buffer_.begin() + offset(first)));
+    spill();
+    transfer(first, const_cast<double*>(in.data()), in.size_bytes(), true);
+  }
+
+ private:
+  static std::ptrdiff_t offset(std::size_t k) { return static_cast<std::ptrdiff_t>(k); }
+
+  // The values in memory to the end of the file, made in TMPDIR (else /tmp) and unlinked.
+  void spill() {
+    if (buffer_.empty()) return;
+    if (fd_ < 0) {
+      const char* dir = std::getenv("TMPDIR");
+      std::string name = std::string(dir && *dir ? dir : "/tmp") + "/skidpad-metrics-XXXXXX";
+      fd_ = ::mkstemp(name.data());
+      if (fd_ < 0) fail("create", name);
+      ::unlink(name.c_str());
+    }
+    transfer(size_ - buffer_.size(), buffer_.data(), buffer_.size() * sizeof(double), true);
+    buffer_.clear();
+  }
+  void transfer(std::size_t first, double* data, std::size_t bytes, bool writing) {
+    auto* p = reinterpret_cast<char*>(data);
+    for (off_t at = static_cast<off_t>(first * sizeof(double)); bytes > 0;) {
+      const ssize_t done = writing ? ::pwrite(fd_, p, bytes, at) : ::pread(fd_, p, bytes, at);
+      if (done < 0 && errno == EINTR) continue;
+      if (done <= 0) fail(writing ? "write" : "read", "its temporary file");
+      p += done, at += done, bytes -= static_cast<std::size_t>(done);
+    }
+  }
+  [[noreturn]] static void fail(const char* what, const std::string& file) {
+    throw std::runtime_error(std::string("metrics: high-frequency power: cannot ") + what + " " +
+                             file + ": " + std::strerror(errno));
+  }
+
+  std::size_t block_;
+  std::vector<double> buffer_;  // the values after those in the file
+  std::size_t size_ = 0;
+  int fd_ = -1;                 // the file, once spilled
+};
+
+// Calls f(first, values) over y's blocks in order, backwards if `backward`, and writes the
+// block back if f returns true.
+template <class F>
+void for_blocks(Column& y, bool backward, F f) {
+  const std::size_t n = y.size(), b = y.block();
+  std::vector<double> buf;
+  for (std::size_t i = 0; i < n; i += b) {
+    const std::size_t count = std::min(b, n - i), first = backward ? n - i - count : i;
+    buf.resize(count);
+    y.read(first, buf);
+    if (f(first, std::span<double>(buf))) y.write(first, buf);
+  }
+}
+
 // The mean squares of x minus its zero-phase low-pass (high_frequency_power's filter), over
 // all of x and over x from k0 on (0 when k0 is past the end); x not empty, cutoff below
-// Nyquist.
-std::pair<double, double> high_pass_mean_squares(const std::vector<double>& x, double te,
-                                                 double cutoff, std::size_t k0) {
+// Nyquist. The same numbers whatever x's block size: each value goes through the same
+// operations in the same order.
+std::pair<double, double> high_pass_mean_squares(Column& x, double te, double cutoff,
+                                                 std::size_t k0) {
   // Bilinear transform of the analogue Butterworth, pre-warped to put -3 dB at the cut-off.
   const double K = std::tan(std::numbers::pi * cutoff * te), K2 = K * K;
   const double norm = 1.0 / (1.0 + std::numbers::sqrt2 * K + K2);
   const double b0 = K2 * norm, b1 = 2.0 * b0, b2 = b0;
   const double a1 = 2.0 * (K2 - 1.0) * norm, a2 = (1.0 - std::numbers::sqrt2 * K + K2) * norm;
-  auto pass = [&](std::vector<double>& y) {  // in place, from the steady state of y[0]
-    double x1 = y[0], x2 = y[0], y1 = y[0], y2 = y[0];
-    for (double& v : y) {
-      const double out = b0 * v + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
-      x2 = x1, x1 = v, y2 = y1, y1 = out;
-      v = out;
-    }
+  // One pass over y in place, from the steady state of its first value met.
+  auto pass = [&](Column& y, bool backward) {
+    bool started = false;
+    double x1 = 0.0, x2 = 0.0, y1 = 0.0, y2 = 0.0;
+    for_blocks(y, backward, [&](std::size_t, std::span<double> values) {
+      auto step = [&](double& v) {
+        if (!started) x1 = x2 = y1 = y2 = v, started = true;
+        const double out = b0 * v + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
+        x2 = x1, x1 = v, y2 = y1, y1 = out;
+        v = out;
+      };
+      if (backward)
+        std::for_each(values.rbegin(), values.rend(), step);
+      else
+        std::for_each(values.begin(), values.end(), step);
+      return true;
+    });
   };
   // Odd extension at both ends (2 x_0 - x_k) over four decay times sqrt(2) / (2 pi cutoff)
   // of the filter: value and slope continue, and the start-up transients stay outside x.
@@ -76,22 +188,41 @@ std::pair<double, double> high_pass_mean_squares(const std::vector<double>& x, d
   const std::size_t pad = std::min<std::size_t>(
       n - 1, static_cast<std::size_t>(
                  std::ceil(4.0 * std::numbers::sqrt2 / (2.0 * std::numbers::pi * cutoff * te))));
-  std::vector<double> y(n + 2 * pad);
-  for (std::size_t k = 0; k < pad; ++k) {
-    y[pad - 1 - k] = 2.0 * x.front() - x[k + 1];
-    y[pad + n + k] = 2.0 * x.back() - x[n - 2 - k];
-  }
-  std::copy(x.begin(), x.end(), y.begin() + static_cast<std::ptrdiff_t>(pad));
-  pass(y);
-  std::reverse(y.begin(), y.end());
-  pass(y);
-  std::reverse(y.begin(), y.end());
+  double front = 0.0, back = 0.0;
+  x.read(0, std::span(&front, 1));
+  x.read(n - 1, std::span(&back, 1));
+  Column y(x.block());
+  std::vector<double> buf;
+  // Appends 2 c - x[k] for k from `last` down to `last - count + 1`.
+  auto reflect = [&](double c, std::size_t last, std::size_t count) {
+    for (std::size_t done = 0; done < count;) {
+      const std::size_t m = std::min(x.block(), count - done);
+      buf.resize(m);
+      x.read(last + 1 - done - m, buf);
+      for (auto v = buf.rbegin(); v != buf.rend(); ++v) y.push_back(2.0 * c - *v);
+      done += m;
+    }
+  };
+  reflect(front, pad, pad);
+  for_blocks(x, false, [&](std::size_t, std::span<double> values) {
+    for (double v : values) y.push_back(v);
+    return false;
+  });
+  reflect(back, n - 2, pad);
+  pass(y, false);
+  pass(y, true);
   double sum = 0.0, sum_from = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double h = x[k] - y[pad + k];
-    sum += h * h;
-    if (k >= k0) sum_from += h * h;
-  }
+  std::vector<double> low;
+  for_blocks(x, false, [&](std::size_t first, std::span<double> values) {
+    low.resize(values.size());
+    y.read(pad + first, low);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double h = values[i] - low[i];
+      sum += h * h;
+      if (first + i >= k0) sum_from += h * h;
+    }
+    return false;
+  });
   return {sum / static_cast<double>(n), k0 < n ? sum_from / static_cast<double>(n - k0) : 0.0};
 }
 
@@ -107,7 +238,9 @@ double high_frequency_power(const std::vector<double>& x, double te, double cuto
     throw std::invalid_argument("high_frequency_power: cut-off must lie in (0, 1 / (2 te)) (" +
                                 std::to_string(cutoff) + " Hz at te = " + std::to_string(te) +
                                 " s)");
-  return x.size() < 3 ? 0.0 : high_pass_mean_squares(x, te, cutoff, 0).first;
+  if (x.size() < 3) return 0.0;
+  Column column(x);
+  return high_pass_mean_squares(column, te, cutoff, 0).first;
 }
 
 struct MetricsAccumulator::State {
@@ -130,7 +263,9 @@ struct MetricsAccumulator::State {
   double phi1 = 0.0, phi2 = 0.0, phi1_settled = 0.0, phi2_settled = 0.0;
   std::vector<double> prev;  // the previous row
   TvSum w1_tv, w2_tv, tl_tv, tr_tv;
-  std::vector<double> w1_all, w2_all, tl_all, tr_all;  // for the high-frequency power
+  std::size_t spill_block = 0;
+  // For the high-frequency power: w~1, w~2, tau_left, tau_right.
+  Column w1_all{1}, w2_all{1}, tl_all{1}, tr_all{1};
   double energy = 0.0;
   std::vector<double> peak;
   // The estimator's columns (est_err_pos_m, est_err_theta_rad, est_err_vx_mps, nees), if any.
@@ -144,22 +279,27 @@ struct MetricsAccumulator::State {
   }
 };
 
-MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config, double te)
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config, double te,
+                                       std::size_t spill_block)
     : state_(std::make_unique<State>()) {
+  if (spill_block < 1) throw std::invalid_argument("MetricsAccumulator: spill_block must be >= 1");
   state_->config = config;
   state_->te = te;
+  state_->spill_block = spill_block;
   state_->status = StatusTracker(config);
 }
 
 MetricsAccumulator::~MetricsAccumulator() = default;
 
-void MetricsAccumulator::begin(const std::vector<std::string>& columns, std::size_t max_rows) {
+void MetricsAccumulator::begin(const std::vector<std::string>& columns, std::size_t) {
   const MetricsConfig config = state_->config;
   const double te = state_->te;
+  const std::size_t spill_block = state_->spill_block;
   state_ = std::make_unique<State>();
   State& S = *state_;
   S.config = config;
   S.te = te;
+  S.spill_block = spill_block;
   auto find = [&](const std::string& name) {
     const auto it = std::find(columns.begin(), columns.end(), name);
     return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
@@ -183,12 +323,7 @@ void MetricsAccumulator::begin(const std::vector<std::string>& columns, std::siz
     throw std::invalid_argument("metrics: the log lacks a column of the run's base set");
   if (S.tl < 0 || S.tr < 0) S.tl = S.tr = -1;
   if (S.tl < 0 || S.wl < 0 || S.wr < 0) S.wl = S.wr = -1;
-  S.w1_all.reserve(max_rows);
-  S.w2_all.reserve(max_rows);
-  if (S.tl >= 0) {
-    S.tl_all.reserve(max_rows);
-    S.tr_all.reserve(max_rows);
-  }
+  for (Column* c : {&S.w1_all, &S.w2_all, &S.tl_all, &S.tr_all}) *c = Column(S.spill_block);
 }
 
 void MetricsAccumulator::append(std::span<const double> row) {
@@ -273,9 +408,9 @@ Metrics MetricsAccumulator::finish(const RunOutcome& run) {
   m.w1_tv_rate_settled = S.tv_rate(S.w1_tv.tv_settled, S.t_settled, k_settled);
   m.w2_tv_rate_settled = S.tv_rate(S.w2_tv.tv_settled, S.t_settled, k_settled);
   // One column at a time, each released once used: the memory peak is one column's copy.
-  const auto hf = [&](std::vector<double>& x) {
+  const auto hf = [&](Column& x) {
     const auto p = high_pass_mean_squares(x, S.te, hf_cutoff, k_settled);
-    std::vector<double>().swap(x);
+    x = Column(1);
     return p;
   };
   const bool hf_defined = below_nyquist(hf_cutoff, S.te);

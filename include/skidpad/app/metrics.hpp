@@ -64,11 +64,15 @@ double high_frequency_power(const std::vector<double>& x, double te, double cuto
 // The metrics of a run, row by row: a LogSink that keeps a few numbers per metric and,
 // for the one metric that needs the whole run (the high-frequency power of w~ and of the
 // wheel torques: its zero-phase filter runs backwards from the end), those four columns
-// alone: 32 bytes a sample (w~1, w~2, tau_left, tau_right), 1.9 MB for 600 s at te =
-// 0.01 s, plus one column's filtered copy while finish() computes it.
+// (w~1, w~2, tau_left, tau_right, 32 bytes a sample) in memory up to `spill_block` samples
+// each and beyond in an unlinked temporary file (TMPDIR), written and read back a block at
+// a time: at most about 7 blocks of 8 bytes a sample (3.5 MB at the default) whatever the
+// duration, and the numbers do not depend on the block size (tests/metrics_test.cpp).
 class MetricsAccumulator final : public LogSink {
  public:
-  MetricsAccumulator(const MetricsConfig& config, double te);
+  static constexpr std::size_t default_spill_block = 65536;  // samples
+  MetricsAccumulator(const MetricsConfig& config, double te,
+                     std::size_t spill_block = default_spill_block);
   ~MetricsAccumulator() override;
   void begin(const std::vector<std::string>& columns, std::size_t max_rows) override;
   void append(std::span<const double> row) override;
