@@ -1,6 +1,8 @@
 #include "skidpad/control/nominal_model.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -20,23 +22,30 @@ void NominalScale::validate() const {
     }
 }
 
+namespace {
+
+// p with each of its fields scaled by the factor beside it.
+template <class P>
+P scaled(P p, std::initializer_list<std::pair<double P::*, double>> factors) {
+  for (const auto& [field, factor] : factors) p.*field *= factor;
+  return p;
+}
+
+}  // namespace
+
 RobotParams nominal_robot(const RobotParams& robot, const NominalScale& scale) {
-  RobotParams r = robot;
-  r.m *= scale.mass;
-  r.r *= scale.wheel_radius;
-  r.track *= scale.half_track;
-  r.d *= scale.d;
-  return r;
+  return scaled(robot, {{&RobotParams::m, scale.mass},
+                        {&RobotParams::r, scale.wheel_radius},
+                        {&RobotParams::track, scale.half_track},
+                        {&RobotParams::d, scale.d}});
 }
 
 DriveParams nominal_drive(const DriveParams& drive, const NominalScale& scale) {
-  DriveParams p = drive;
-  p.mass *= scale.mass;
-  p.I_N *= scale.yaw_inertia;
-  p.r *= scale.wheel_radius;
-  p.h *= scale.half_track;
-  p.b *= scale.d;
-  return p;
+  return scaled(drive, {{&DriveParams::mass, scale.mass},
+                        {&DriveParams::I_N, scale.yaw_inertia},
+                        {&DriveParams::r, scale.wheel_radius},
+                        {&DriveParams::h, scale.half_track},
+                        {&DriveParams::b, scale.d}});
 }
 
 }  // namespace skidpad
