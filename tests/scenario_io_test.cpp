@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <unistd.h>
 
@@ -73,6 +74,43 @@ TEST_F(ScenarioIo, UnknownKeySuggestsTheCloseMatch) {
   EXPECT_NE(error_of("[controler]\nte = 1\n").find("did you mean 'controller.te'"), std::string::npos);
   EXPECT_NE(error_of("", {"controller.tee=0.1"}).find("--set: controller.tee: unknown key"),
             std::string::npos);
+}
+
+// closest_key against the full Levenshtein table: the first key nearest within three edits,
+// for every key edited at each place in each of the three ways.
+TEST(ClosestKey, IsTheFirstKeyWithinThreeEditsOfTheFullTable) {
+  auto distance = [](const std::string& a, const std::string& b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+      for (std::size_t j = 1; j <= b.size(); ++j)
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
+                            d[i - 1][j - 1] + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+    return d[a.size()][b.size()];
+  };
+  const std::vector<std::string> keys = scenario_keys();
+  auto expected = [&](const std::string& s) {
+    std::string best;
+    std::size_t best_d = 4;
+    for (const std::string& k : keys)
+      if (const std::size_t d = distance(s, k); d < best_d) best_d = d, best = k;
+    return best;
+  };
+  std::size_t tried = 0;
+  for (std::size_t n = 0; n < keys.size(); n += 7) {
+    const std::string& k = keys[n];
+    for (std::size_t at = 0; at < k.size(); ++at) {
+      for (std::string s : {k.substr(0, at) + k.substr(at + 1), k.substr(0, at) + "q" + k.substr(at),
+                            k.substr(0, at) + "zz" + k.substr(at + 1), k.substr(at) + k.substr(0, at),
+                            k.substr(0, at) + "xyzw" + k.substr(at)}) {
+        ASSERT_EQ(closest_key(s), expected(s)) << s;
+        ++tried;
+      }
+    }
+  }
+  EXPECT_GT(tried, 500u);
+  EXPECT_EQ(closest_key(std::string(100000, 'a')), "");
 }
 
 TEST_F(ScenarioIo, WrongTypesAndValuesNameFileKeyAndProblem) {

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 
 namespace skidpad {
 
@@ -10,7 +9,8 @@ std::string decimal_text(double x, double within) {
   char buf[400];
   for (int decimals = 0; decimals <= 20; ++decimals) {  // fewest digits after the point first
     const auto res = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, decimals);
-    const double y = std::strtod(std::string(buf, res.ptr).c_str(), nullptr);
+    double y = 0.0;
+    std::from_chars(buf, res.ptr, y);
     if (std::abs(y - x) <= within) return number_text(y + 0.0);  // + 0.0: no "-0"
   }
   return number_text(x);

@@ -501,17 +501,23 @@ const std::map<std::string, Setter>& key_table() {
   return table;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+// The Levenshtein distance of a and b if below `limit`, else `limit`: only the cells within
+// limit - 1 of the diagonal can be below it, so the work is |a| (2 limit - 1), not |a| |b|.
+std::size_t edit_distance(const std::string& a, const std::string& b, std::size_t limit) {
+  if ((a.size() > b.size() ? a.size() - b.size() : b.size() - a.size()) >= limit) return limit;
+  std::vector<std::size_t> row(b.size() + 1);  // the previous row, each cell at most limit
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = std::min(j, limit);
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
+    const std::size_t lo = i >= limit ? i - limit + 1 : 1, hi = std::min(b.size(), i + limit - 1);
+    std::size_t diag = row[lo - 1], least = limit;
+    row[lo - 1] = lo == 1 ? std::min(i, limit) : limit;
+    for (std::size_t j = lo; j <= hi; ++j) {
       const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u), limit});
+      least = std::min(least, row[j]);
       diag = up;
     }
+    if (least >= limit) return limit;
   }
   return row[b.size()];
 }
@@ -627,7 +633,7 @@ std::string closest_key(const std::string& key) {
   std::string best;
   std::size_t best_d = 4;  // suggest only within three edits
   for (const auto& [k, _] : key_table()) {
-    const std::size_t d = edit_distance(key, k);
+    const std::size_t d = edit_distance(key, k, best_d);
     if (d < best_d) best_d = d, best = k;
   }
   return best;

@@ -121,7 +121,7 @@ SweepAxis parse_vary(const std::string& item) {
   if (eq == std::string::npos || eq == 0)
     throw InputError("--vary " + item + ": expected section.key=LIST");
   SweepAxis axis{item.substr(0, eq), {}};
-  const std::vector<std::string> keys = scenario_keys();
+  static const std::vector<std::string> keys = scenario_keys();
   if (!std::binary_search(keys.begin(), keys.end(), axis.key)) {
     const std::string near = closest_key(axis.key);
     throw InputError("--vary " + axis.key + ": unknown key" +
