@@ -68,7 +68,9 @@ class RendererTest : public ::testing::Test {
   }
 
   SceneDecor decor(std::vector<FrictionPatch> patches = {}) const {
-    return {reference_->samples(), std::move(patches), 0.8};
+    MujocoConfig mujoco;
+    mujoco.patches = std::move(patches);
+    return make_decor(*reference_, mujoco);
   }
 
   ModelPtr m_;

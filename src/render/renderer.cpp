@@ -60,7 +60,12 @@ std::string fixed(double v, const char* format) {
 }  // namespace
 
 SceneDecor make_decor(const ReferenceTrajectory& reference, const MujocoConfig& mujoco) {
-  return {reference.samples(), mujoco.patches, mujoco.mu};
+  SceneDecor decor{{}, {}, mujoco.patches, mujoco.mu};
+  for (const ReferenceSample& r : reference.samples()) {
+    decor.t.push_back(r.t);
+    decor.p_WMr.push_back(r.p_WMr);
+  }
+  return decor;
 }
 
 void Renderer::SceneDeleter::operator()(mjvScene* scn) const {
@@ -89,9 +94,9 @@ Renderer::Renderer(const mjModel* m, const RenderConfig& config, SceneDecor deco
 
   // The path in as few segments as keep it within line_tol of the reference (coarser if
   // that takes more than max_path_vertices).
-  const auto& ref = decor.reference;
-  std::vector<Eigen::Vector2d> points;
-  for (const ReferenceSample& r : ref) points.push_back(r.p_WMr);
+  if (decor.t.size() != decor.p_WMr.size())
+    throw std::invalid_argument("SceneDecor: as many reference times as points");
+  const std::vector<Eigen::Vector2d>& points = decor.p_WMr;
   path_min_ = path_max_ = points.empty() ? Eigen::Vector2d::Zero() : points.front();
   for (const Eigen::Vector2d& q : points) {
     path_min_ = path_min_.cwiseMin(q);
@@ -101,7 +106,7 @@ Renderer::Renderer(const mjModel* m, const RenderConfig& config, SceneDecor deco
   for (double tol = 2.0 * line_tol; kept.size() > max_path_vertices; tol *= 2.0) {
     kept = simplify(points, tol);
   }
-  for (std::size_t i : kept) path_.push_back({ref[i].t, ref[i].p_WMr});
+  for (std::size_t i : kept) path_.push_back({decor.t[i], points[i]});
   line_width_ = std::max(2.0, 3.0 * config_.height / 720.0);
 
   scene_.reset(new mjvScene);

@@ -24,8 +24,11 @@ namespace skidpad {
 
 // What stays fixed during a run.
 struct SceneDecor {
-  std::vector<ReferenceSample> reference;  // the run's reference (ReferenceTrajectory::samples)
-  std::vector<FrictionPatch> patches;      // friction regions to tint (MujocoConfig::patches)
+  // The run's reference path: each sample's time [s] and M_r, world frame [m] (24 bytes a
+  // sample, released once the renderer has thinned it).
+  std::vector<double> t;
+  std::vector<Eigen::Vector2d> p_WMr;
+  std::vector<FrictionPatch> patches;  // friction regions to tint (MujocoConfig::patches)
   double mu = 0.8;  // friction outside the patches (MujocoConfig::mu), the tint's neutral [-]
 };
 
