@@ -69,7 +69,9 @@ struct Scene {
     FrictionPatch ice;
     ice.shape = PatchShape::disc, ice.x = radius, ice.y = radius, ice.radius = 1.0;
     ice.mu = 0.1;
-    return {reference.samples(), {ice}, 0.8};
+    MujocoConfig mujoco;
+    mujoco.patches = {ice};
+    return make_decor(reference, mujoco);
   }
 };
 
