@@ -83,9 +83,9 @@ RunOutcome simulate(const Scenario& scenario, Controller& law, LogSink& sink,
     if (support) mu_phys = std::max(mu_phys, sample_friction(*support, ref, scenario.robot.l));
     return ref;
   };
-  if (hooks.on_start)  // the whole path, for a renderer's decor
-    hooks.on_start(*plant, ReferenceTrajectory(scenario.reference, believed,
-                                               scenario.simulation.duration, te));
+  if (hooks.on_start)  // the whole path from its start, for a renderer's decor
+    hooks.on_start(*plant, ReferenceStream(scenario.reference, believed,
+                                           scenario.simulation.duration, te));
 
   const auto samples = reference.size();
   sink.begin(columns, samples);

@@ -59,12 +59,26 @@ std::string fixed(double v, const char* format) {
 
 }  // namespace
 
+namespace {
+
+void add_sample(SceneDecor& decor, const ReferenceSample& r) {
+  decor.t.push_back(r.t);
+  decor.p_WMr.push_back(r.p_WMr);
+}
+
+}  // namespace
+
 SceneDecor make_decor(const ReferenceTrajectory& reference, const MujocoConfig& mujoco) {
   SceneDecor decor{{}, {}, mujoco.patches, mujoco.mu};
-  for (const ReferenceSample& r : reference.samples()) {
-    decor.t.push_back(r.t);
-    decor.p_WMr.push_back(r.p_WMr);
-  }
+  for (const ReferenceSample& r : reference.samples()) add_sample(decor, r);
+  return decor;
+}
+
+SceneDecor make_decor(ReferenceStream reference, const MujocoConfig& mujoco) {
+  SceneDecor decor{{}, {}, mujoco.patches, mujoco.mu};
+  decor.t.reserve(reference.size());
+  decor.p_WMr.reserve(reference.size());
+  while (!reference.done()) add_sample(decor, reference.next());
   return decor;
 }
 

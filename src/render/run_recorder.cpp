@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "skidpad/control/nominal_model.hpp"
 #include "skidpad/mujoco/mujoco_plant.hpp"
 
 namespace skidpad {
@@ -29,10 +30,10 @@ RunRecorder::RunRecorder(const Scenario& scenario, const RenderConfig& config,
 
 RunHooks RunRecorder::hooks() {
   RunHooks hooks;
-  hooks.on_start = [this](Plant& plant, const ReferenceTrajectory& reference) {
+  hooks.on_start = [this](Plant& plant, ReferenceStream reference) {
     auto& mujoco = dynamic_cast<MujocoPlant&>(plant);
     recorder_ = std::make_unique<FrameRecorder>(mujoco.model(), config_,
-                                                make_decor(reference, scenario_.mujoco),
+                                                make_decor(std::move(reference), scenario_.mujoco),
                                                 scenario_.simulation.duration, log_);
     recorder_->observe(mujoco.model(), mujoco.data());
     mujoco.set_step_observer(recorder_->observer());
@@ -56,10 +57,11 @@ std::size_t render_run_log(const Scenario& scenario, const std::filesystem::path
   const RunLog run_log = RunLog::read_csv(log_csv);
   const MujocoPlant plant(scenario.mujoco, scenario.robot, scenario.initial,
                           scenario.controller.te);
-  const ReferenceTrajectory reference(scenario.reference, scenario.robot,
-                                      scenario.simulation.duration, scenario.controller.te);
+  // The path the run followed: its reference uses the robot as the user models it.
+  ReferenceStream reference(scenario.reference, nominal_robot(scenario.robot, scenario.nominal),
+                            scenario.simulation.duration, scenario.controller.te);
   return render_log(plant.model(), run_log, controller_name(scenario), config,
-                    make_decor(reference, scenario.mujoco), log);
+                    make_decor(std::move(reference), scenario.mujoco), log);
 }
 
 }  // namespace skidpad

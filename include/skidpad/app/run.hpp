@@ -34,8 +34,9 @@ struct RunResult : RunOutcome {
 };
 
 struct RunHooks {
-  // Called once the plant and reference exist, before the first sample (attach a renderer).
-  std::function<void(Plant&, const ReferenceTrajectory&)> on_start;
+  // Called once the plant and reference exist, before the first sample (attach a renderer),
+  // with a stream of the run's reference from its first sample.
+  std::function<void(Plant&, ReferenceStream)> on_start;
 };
 
 std::unique_ptr<Plant> make_plant(const Scenario& scenario);

@@ -32,8 +32,9 @@ struct SceneDecor {
   double mu = 0.8;  // friction outside the patches (MujocoConfig::mu), the tint's neutral [-]
 };
 
-// The decor of a run on the MuJoCo plant.
+// The decor of a run on the MuJoCo plant, from its reference's samples.
 SceneDecor make_decor(const ReferenceTrajectory& reference, const MujocoConfig& mujoco);
+SceneDecor make_decor(ReferenceStream reference, const MujocoConfig& mujoco);
 
 // The text overlay's values, filled by the caller; NaN or empty shows "-".
 struct OverlayInfo {
