@@ -26,6 +26,7 @@ endif()
 add_test(NAME Package.InstallAndConsume
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_test ${SKIDPAD_TEST_LAUNCHER}
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
 set_tests_properties(Package.InstallAndConsume PROPERTIES TIMEOUT 300 LABELS package)
 

@@ -3,7 +3,7 @@
 # then that program and the installed CLI run from an unrelated directory, where models and
 # scenarios can only come from the prefix.
 #   cmake -DBUILD=<skidpad build dir> -DSOURCE=<tests/package> -DWORK=<scratch dir>
-#         [-DLAUNCHER=ccache] -P package_test.cmake
+#         [-DLAUNCHER=ccache] [-DCXX_FLAGS=...] [-DLINKER_FLAGS=...] -P package_test.cmake
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
@@ -36,8 +36,10 @@ set(launcher)
 if(LAUNCHER)
   set(launcher -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
 endif()
+# The library's own compile and link flags (a sanitizer build's consumer links its runtime).
 run(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/consumer -DCMAKE_BUILD_TYPE=Release
-            -DCMAKE_PREFIX_PATH=${prefix} ${launcher} DIR ${WORK})
+            -DCMAKE_PREFIX_PATH=${prefix} ${launcher} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"
+            "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}" DIR ${WORK})
 run(COMMAND ${CMAKE_COMMAND} --build ${WORK}/consumer -j2 DIR ${WORK})
 run(COMMAND ${CMAKE_COMMAND} --install ${WORK}/consumer --prefix ${prefix} DIR ${WORK})
 
