@@ -3,11 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <numbers>
 #include <optional>
 
 #include "render_support.hpp"
 #include "skidpad/core/frames.hpp"
+#include "skidpad/render/png_io.hpp"
 
 namespace skidpad {
 namespace {
@@ -210,6 +214,81 @@ TEST_F(RendererTest, TrailFollowsTheRobot) {
   const auto trail = centroid(image, blue), robot = centroid(image, is_chassis);
   ASSERT_TRUE(trail && robot);
   EXPECT_LT(trail->x(), robot->x()) << "the trail lies behind (-x of) the robot";
+}
+
+// A 40 s circle drawn with a long path and trail, against the frames the renderer drew when
+// it made every path and trail segment a MuJoCo line geom (tests/data/renderer/, rendered by
+// commit d51c625; SKIDPAD_WRITE_GOLDEN=<dir> writes this build's frames there instead).
+TEST(RendererGolden, LongPathAndTrailLookAsBefore) {
+  const ModelPtr m = test::unicycle_model();
+  const DataPtr d = make_data(m.get());
+  RobotParams robot;
+  ReferenceSpec spec;
+  spec.v_thetar = ConstantProfile{0.3};  // a circle of radius 3.3 m, 2 laps in 40 s
+  const ReferenceTrajectory reference(spec, robot, 40.0, 0.01);
+  const std::filesystem::path golden =
+      std::filesystem::path(SKIDPAD_SOURCE_DIR) / "tests/data/renderer";
+  const char* write = std::getenv("SKIDPAD_WRITE_GOLDEN");
+  struct Case {
+    const char* name;
+    CameraMode camera;
+    RenderQuality quality;
+  };
+  for (const Case& c : {Case{"top_fast", CameraMode::top, RenderQuality::fast},
+                        Case{"follow_fast", CameraMode::follow, RenderQuality::fast},
+                        Case{"follow_pretty", CameraMode::follow, RenderQuality::pretty}}) {
+    RenderConfig config;
+    config.width = 320;
+    config.height = 240;
+    config.camera = c.camera;
+    config.quality = c.quality;
+    Renderer renderer(m.get(), config, make_decor(reference, MujocoConfig{}));
+    Image image;
+    for (int k = 0; k <= 60; ++k) {  // every 0.5 s to t = 30 s: the trail grows with the run
+      const double t = 0.5 * k;  // [s]
+      const ReferenceSample r = reference.at(t);
+      // The robot a little outside the circle, heading along it; M ahead of N by d.
+      const Eigen::Vector2d p_WM = r.p_WMr + 0.05 * std::sin(0.7 * t) * e_t(r.theta_r);
+      const Eigen::Vector2d p_WN = p_WM - 0.2 * e_l(r.theta_r);
+      mj_resetData(m.get(), d.get());
+      d->qpos[0] = p_WN.x();
+      d->qpos[1] = p_WN.y();
+      d->qpos[2] = 0.35;
+      d->qpos[3] = std::cos(0.5 * r.theta_r);
+      d->qpos[6] = std::sin(0.5 * r.theta_r);
+      mj_forward(m.get(), d.get());
+      FrameInfo info;
+      info.t = t;
+      info.p_WM = p_WM;
+      info.theta = r.theta_r;
+      info.p_WMr = r.p_WMr;
+      info.overlay.controller = "twisting";
+      renderer.render(d.get(), info, image);
+    }
+    const std::string file = std::string(c.name) + ".png";
+    if (write) {
+      std::vector<unsigned char> png;
+      encode_png(image, png);
+      write_file_atomic(std::filesystem::path(write) / file, png);
+      continue;
+    }
+    const Image before = read_png(golden / file);
+    ASSERT_EQ(before.width, image.width);
+    ASSERT_EQ(before.height, image.height);
+    std::size_t differ = 0, strong = 0;
+    for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+      int delta = 0;
+      for (int ch = 0; ch < 3; ++ch)
+        delta = std::max(delta, std::abs(int(image.rgb[i + ch]) - int(before.rgb[i + ch])));
+      differ += delta > 0;
+      strong += delta > 64;
+    }
+    const double pixels = static_cast<double>(image.rgb.size() / 3);
+    std::cout << c.name << ": pixels differing " << differ / pixels << ", by more than 64/255 "
+              << strong / pixels << "\n";
+    EXPECT_LT(strong / pixels, 0.01) << c.name;
+    EXPECT_LT(differ / pixels, 0.05) << c.name;
+  }
 }
 
 }  // namespace
