@@ -276,18 +276,23 @@ TEST(RendererGolden, LongPathAndTrailLookAsBefore) {
     ASSERT_EQ(before.width, image.width);
     ASSERT_EQ(before.height, image.height);
     std::size_t differ = 0, strong = 0;
+    int largest = 0;  // [0..255]
     for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
       int delta = 0;
       for (int ch = 0; ch < 3; ++ch)
         delta = std::max(delta, std::abs(int(image.rgb[i + ch]) - int(before.rgb[i + ch])));
       differ += delta > 0;
       strong += delta > 64;
+      largest = std::max(largest, delta);
     }
     const double pixels = static_cast<double>(image.rgb.size() / 3);
     std::cout << c.name << ": pixels differing " << differ / pixels << ", by more than 64/255 "
-              << strong / pixels << "\n";
-    EXPECT_LT(strong / pixels, 0.01) << c.name;
-    EXPECT_LT(differ / pixels, 0.05) << c.name;
+              << strong / pixels << ", largest difference " << largest << "/255\n";
+    // Measured with the path and trail drawn as a few OpenGL lines over mjr_render's frame:
+    // top 0, follow 0.55 % (fast) and 0.45 % (pretty) of the pixels differ, none by more
+    // than 64/255 (the ends of segments, where a line geom's float transform rounds).
+    EXPECT_LT(strong / pixels, 0.002) << c.name;
+    EXPECT_LT(differ / pixels, 0.02) << c.name;
   }
 }
 

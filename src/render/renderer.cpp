@@ -1,5 +1,7 @@
 #include "skidpad/render/renderer.hpp"
 
+#include <GL/gl.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,13 +123,11 @@ Renderer::Renderer(const mjModel* m, const RenderConfig& config, SceneDecor deco
     kept = simplify(points, tol);
   }
   for (std::size_t i : kept) path_.push_back({decor.t[i], points[i]});
-  line_width_ = std::max(2.0, 3.0 * config_.height / 720.0);
 
   scene_.reset(new mjvScene);
   mjv_defaultScene(scene_.get());
   const int maxgeom = m->ngeom + m->nsite + m->njnt + m->ntendon +
-                      static_cast<int>(path_.size() + max_trail_vertices + 2 * patches_.size()) +
-                      64;
+                      static_cast<int>(2 * patches_.size()) + 64;
   mjv_makeScene(m, scene_.get(), maxgeom);
   const bool pretty = config_.quality == RenderQuality::pretty;
   scene_->flags[mjRND_SHADOW] = pretty;
@@ -203,12 +203,6 @@ mjvGeom* Renderer::add_geom(int type, const mjtNum size[3], const mjtNum pos[3],
   return g;
 }
 
-void Renderer::add_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z,
-                           const float rgba[4]) {
-  if (mjvGeom* g = add_geom(mjGEOM_LINE, nullptr, nullptr, rgba)) {
-    mjv_makeConnector(g, mjGEOM_LINE, line_width_, a.x(), a.y(), z, b.x(), b.y(), z);
-  }
-}
 
 void Renderer::add_patch(const FrictionPatch& p, double z) {
   float rgba[4];
@@ -239,24 +233,6 @@ void Renderer::add_decor(const FrameInfo& info) {
     add_patch(patches_[i], patch_half_height + static_cast<double>(i) * patch_z_step);
   }
 
-  // The path behind M_r dim, ahead of it bright, split at M_r itself.
-  const auto ahead = std::upper_bound(path_.begin(), path_.end(), info.t,
-                                      [](double t, const PathPoint& q) { return t < q.t; });
-  for (auto q = path_.begin(); q != path_.end() && std::next(q) != path_.end(); ++q) {
-    const auto next = std::next(q);
-    if (next == ahead) {
-      add_segment(q->p, info.p_WMr, line_z, path_behind_rgba);
-      add_segment(info.p_WMr, next->p, line_z, path_ahead_rgba);
-    } else {
-      add_segment(q->p, next->p, line_z, next < ahead ? path_behind_rgba : path_ahead_rgba);
-    }
-  }
-
-  const std::vector<Eigen::Vector2d>& trail = trail_.vertices();
-  for (std::size_t i = 1; i < trail.size(); ++i) {
-    add_segment(trail[i - 1], trail[i], 2.0 * line_z, trail_rgba);
-  }
-
   // M_r: a pole with a ball on top, seen over the robot when it hides the ground point.
   if (mjvGeom* g = add_geom(mjGEOM_CAPSULE, nullptr, nullptr, marker_rgba)) {
     mjv_makeConnector(g, mjGEOM_CAPSULE, pole_radius, info.p_WMr.x(), info.p_WMr.y(), 0.0,
@@ -265,6 +241,64 @@ void Renderer::add_decor(const FrameInfo& info) {
   const mjtNum size[3] = {marker_radius, 0, 0};
   const mjtNum pos[3] = {info.p_WMr.x(), info.p_WMr.y(), marker_height};
   add_geom(mjGEOM_SPHERE, size, pos, marker_rgba);
+}
+
+void Renderer::draw_lines(const FrameInfo& info) const {
+  // The path behind M_r dim, ahead of it bright, split at M_r itself; then the trail.
+  const auto ahead = std::upper_bound(path_.begin(), path_.end(), info.t,
+                                      [](double t, const PathPoint& q) { return t < q.t; });
+  const auto draw = [&] {
+    glBegin(GL_LINES);
+    glColor4fv(path_behind_rgba);
+    for (auto q = path_.begin(); q != path_.end() && std::next(q) != path_.end(); ++q) {
+      const auto next = std::next(q);
+      if (next > ahead) break;
+      glVertex3d(q->p.x(), q->p.y(), line_z);
+      const Eigen::Vector2d& b = next == ahead ? info.p_WMr : next->p;
+      glVertex3d(b.x(), b.y(), line_z);
+    }
+    glColor4fv(path_ahead_rgba);
+    for (auto q = ahead == path_.begin() ? ahead : std::prev(ahead);
+         q != path_.end() && std::next(q) != path_.end(); ++q) {
+      const Eigen::Vector2d& a = std::next(q) == ahead ? info.p_WMr : q->p;
+      glVertex3d(a.x(), a.y(), line_z);
+      glVertex3d(std::next(q)->p.x(), std::next(q)->p.y(), line_z);
+    }
+    glColor4fv(trail_rgba);
+    const std::vector<Eigen::Vector2d>& trail = trail_.vertices();
+    for (std::size_t i = 1; i < trail.size(); ++i) {
+      glVertex3d(trail[i - 1].x(), trail[i - 1].y(), 2.0 * line_z);
+      glVertex3d(trail[i].x(), trail[i].y(), 2.0 * line_z);
+    }
+    glEnd();
+  };
+  // mjr_render leaves the camera's projection and modelview loaded, the depth test on
+  // (GL_LEQUAL) and its offscreen buffer bound.
+  glPushAttrib(GL_ENABLE_BIT | GL_LINE_BIT | GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT |
+               GL_TEXTURE_BIT);
+  glDisable(GL_LIGHTING);
+  glActiveTexture(GL_TEXTURE0);
+  glDisable(GL_TEXTURE_2D);
+  glLineWidth(3.0f * context_.con()->lineWidth);  // as mjr_render draws mjGEOM_LINE
+  draw();  // unlit, as MuJoCo's line geoms
+  if (scene_->flags[mjRND_SHADOW] && context_.con()->shadowFBO) {
+    // Once more, modulated by the light's shadow map and added, as mjr_render's shadow pass
+    // does for line geoms (the map and its eye planes are still those of the last
+    // shadow-casting light).
+    glActiveTexture(GL_TEXTURE1);
+    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
+    glEnable(GL_TEXTURE_GEN_Q);
+    glBindTexture(GL_TEXTURE_2D, context_.con()->shadowTex);
+    glEnable(GL_ALPHA_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    draw();
+  }
+  glPopAttrib();
+  glActiveTexture(GL_TEXTURE0);
 }
 
 void Renderer::draw_overlay(const FrameInfo& info, Image& out) const {
@@ -303,6 +337,7 @@ void Renderer::render(const mjData* d, const FrameInfo& info, Image& out) {
 
   const mjrRect viewport = context_.viewport();
   mjr_render(viewport, scene_.get(), context_.con());
+  draw_lines(info);
   context_.read_pixels(out);
   draw_overlay(info, out);
 }

@@ -86,8 +86,10 @@ class Renderer {
   void add_decor(const FrameInfo& info);
   void add_patch(const FrictionPatch& p, double z);
   mjvGeom* add_geom(int type, const mjtNum size[3], const mjtNum pos[3], const float rgba[4]);
-  void add_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double z,
-                   const float rgba[4]);
+  // The path and trail: a few OpenGL draws over mjr_render's frame, not a MuJoCo line geom
+  // per segment (llvmpipe keeps about 10 KB a draw for the frame: memory would grow with the
+  // path and trail drawn, so with the run's length).
+  void draw_lines(const FrameInfo& info) const;
   void draw_overlay(const FrameInfo& info, Image& out) const;
 
   const mjModel* m_;
@@ -96,7 +98,6 @@ class Renderer {
   std::vector<FrictionPatch> patches_;
   double mu_ = 0.8;  // neutral friction for the tint [-]
   Eigen::Vector2d path_min_, path_max_;  // bounding box of the path [m], world frame
-  double line_width_ = 3.0;  // width of path and trail lines [px]
 
   GlContext context_;
   TextOverlay overlay_;  // after context_, which it reads the font from
