@@ -5,10 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include "skidpad/app/metrics.hpp"
+#include "skidpad/app/number_text.hpp"
 #include "skidpad/app/scenario_io.hpp"
+#include "skidpad/study/sweep_runner.hpp"
 
 namespace {
 
@@ -51,9 +54,9 @@ TEST(SweepRow, StatusFollowsTheRulesOnRealMujocoRuns) {
   for (double mu : {0.02, 0.1, 0.14, 0.5}) {
     Scenario s = tight_circle("mujoco", mu);
     s.metrics.tol_lost = tol;
-    const RunResult run = simulate(s);
+    const RunResult run = simulate(s);  // the same run, its log kept
     SweepRow row;
-    fill_row(row, run, s);
+    run_row(row, s);
     EXPECT_EQ(row.status, expected_status(run, s, tol)) << mu << ": " << row.failure;
     EXPECT_EQ(row.failure.empty(), row.status == Status::ok) << row.failure;
     ASSERT_TRUE(row.rms_pos && row.peak_slip_lat && row.peak_slip_ratio && row.energy &&
@@ -82,6 +85,45 @@ TEST(SweepRow, PaperPlantRunWithinToleranceIsOk) {
   run_row(row, tight_circle("paper", 0.8));
   EXPECT_EQ(row.status, Status::ok) << row.failure;
   EXPECT_FALSE(row.peak_slip_ratio);  // the paper plant has no wheels
+}
+
+// A worker runs row after row; each is the row run alone, bit for bit: other controllers,
+// sensors and frictions before it leave nothing behind, and a rest cached by an earlier
+// row of the same model and pose is the rest it would settle.
+TEST(SweepRow, ARowAfterOtherRowsInOneWorkerIsTheRowRunAlone) {
+  const auto scenario = [](const std::string& controller, double mu,
+                           std::vector<std::string> extra) {
+    std::vector<std::string> sets = {"controller.type=\"" + controller + "\"",
+                                     "reference.v_thetar=1.0", "initial.x=0.0123",
+                                     "initial.y=0", "initial.theta=0", "initial.v_y=1",
+                                     "initial.v_theta=1", "simulation.duration=3",
+                                     "metrics.settle_time=1", "simulation.plant=\"mujoco\"",
+                                     "mujoco.mu=" + number_text(mu)};
+    sets.insert(sets.end(), extra.begin(), extra.end());
+    return load_scenario(circle, sets);
+  };
+  const std::vector<Scenario> rows = {
+      scenario("cascade", 0.3, {"sensors.profile=\"field\"", "mujoco.traction.enabled=true"}),
+      scenario("qc3", 0.5, {}),
+      scenario("twisting", 0.3, {}),  // the model and pose of the first: its rest, cached
+      scenario("twisting", 0.4, {"sensors.profile=\"lab\""})};
+  const auto run = [&](const std::vector<std::size_t>& which) {
+    std::map<std::size_t, std::string> text;
+    run_jobs(which.size(), 1,
+             [&](std::size_t i) {
+               SweepRow row;
+               run_row(row, rows[which[i]]);
+               return row_json(row, {}).dump();
+             },
+             [&](const JobOutcome& o) { text[which[o.job]] = o.ok ? o.text : "failed: " + o.text; });
+    return text;
+  };
+  const std::map<std::size_t, std::string> in_turn = run({0, 1, 2, 3});
+  ASSERT_EQ(in_turn.size(), 4u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(in_turn.at(i).find("failed"), std::string::npos) << in_turn.at(i);
+    EXPECT_EQ(in_turn.at(i), run({i}).at(i)) << "row " << i;
+  }
 }
 
 std::optional<double> maybe(std::mt19937& rng) {

@@ -1,5 +1,6 @@
-// Worker processes: every job's result arrives whatever the number of workers; a crash or
-// an exception in one job is reported and the others go on; no worker outlives run_jobs.
+// Worker processes: every job's result arrives whatever the number of workers; a worker runs
+// jobs in turn; a crash or an exception in one job is reported, a new worker replaces the dead
+// one and the others go on; no worker outlives run_jobs.
 #include "skidpad/study/sweep_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <thread>
 
@@ -65,6 +67,25 @@ TEST(SweepRunner, CrashesAndExceptionsFailOnlyTheirJob) {
   EXPECT_EQ(out.at(3).text, "worker exited with status 1: no grip at all");
   EXPECT_EQ(out.at(4).text, "worker exited with status 7");
   EXPECT_TRUE(out.at(5).ok);
+  EXPECT_TRUE(no_children_left());
+}
+
+// A worker runs job after job; one that dies is replaced, and the jobs after it still run.
+TEST(SweepRunner, AWorkerRunsJobsInTurnAndADeadOneIsReplaced) {
+  const auto out = run_all(6, 1, [](std::size_t job) -> std::string {
+    if (job == 2) ::raise(SIGKILL);
+    return std::to_string(::getpid());
+  });
+  ASSERT_EQ(out.size(), 6u);
+  EXPECT_EQ(out.at(0).text, out.at(1).text) << "jobs 0 and 1 ran in one worker";
+  EXPECT_FALSE(out.at(2).ok);
+  EXPECT_EQ(out.at(2).text, "worker killed by signal " + std::to_string(SIGKILL) + " (" +
+                                ::strsignal(SIGKILL) + ")");
+  for (std::size_t job : {3u, 4u, 5u}) {
+    EXPECT_TRUE(out.at(job).ok);
+    EXPECT_NE(out.at(job).text, out.at(0).text) << "a new worker took job " << job;
+    EXPECT_EQ(out.at(job).text, out.at(3).text);
+  }
   EXPECT_TRUE(no_children_left());
 }
 

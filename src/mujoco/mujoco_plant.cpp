@@ -154,11 +154,16 @@ void MujocoPlant::place(const BodyState& initial) {
   put_m_at_initial();
   mju_copy3(m->opt.gravity, Eigen::Vector3d(0.0, 0.0, -g * std::cos(config_.slope)).data());
   apply_friction_map();
-  // The rest cache's key: the configured model's bytes (its textures too, most of the size)
-  // and the pose, in a buffer kept per thread so that its pages are not mapped afresh per run.
+  // The rest cache's key: the configured model (its sizes, options and every array but the
+  // texture pixels, which no physics reads: 786 of its 800 KB) and the pose, in a buffer kept
+  // per thread so that its pages are not mapped afresh per run.
   thread_local std::string key;
-  key.resize(static_cast<std::size_t>(mj_sizeModel(m)));
-  mj_saveModel(m, nullptr, key.data(), static_cast<int>(key.size()));
+  key.clear();
+  const char* buffer = static_cast<const char*>(m->buffer);
+  const char* texture = reinterpret_cast<const char*>(m->tex_rgb);
+  key.append(reinterpret_cast<const char*>(m), offsetof(mjModel, buffer));
+  key.append(buffer, texture);
+  key.append(texture + m->ntexdata, buffer + m->nbuffer);
   key.append(reinterpret_cast<const char*>(d->qpos), sizeof(mjtNum) * static_cast<std::size_t>(m->nq));
   if (!restore_rest(key)) {
     for (int i = 0, n = static_cast<int>(std::ceil(settle_time / dt)); i < n; ++i) mj_step(m, d);
@@ -215,23 +220,25 @@ void MujocoPlant::place(const BodyState& initial) {
 
 namespace {
 
-// The rest states: key -> the bytes of RestValue, oldest first when full.
+// The rest states: key -> the bytes of a rest's value, oldest dropped first when full.
 struct RestCache {
-  static constexpr std::size_t capacity = 64;  // entries (each mjData's buffer and the key)
+  static constexpr std::size_t capacity = 64;  // entries (each ~250 KB: mjData's buffer)
+  struct Entry {
+    std::string value;
+    bool exported = false;  // by export_rest_states, or imported
+  };
+  using Map = std::map<std::string, Entry, std::less<>>;
   std::mutex mutex;
-  std::map<std::string, std::string, std::less<>> entries;
-  std::deque<std::string> order;   // keys, oldest first
-  std::vector<std::string> added;  // keys not yet exported
+  Map entries;
+  std::deque<Map::iterator> order;  // oldest first
 
-  void insert(std::string key, std::string value, bool exported) {
+  void insert(std::string_view key, std::string value, bool exported) {
     if (entries.find(key) != entries.end()) return;
     while (entries.size() >= capacity) {
       entries.erase(order.front());
       order.pop_front();
     }
-    entries.emplace(key, std::move(value));
-    order.push_back(key);
-    if (!exported) added.push_back(std::move(key));
+    order.push_back(entries.emplace(std::string(key), Entry{std::move(value), exported}).first);
   }
 };
 
@@ -260,8 +267,9 @@ bool MujocoPlant::restore_rest(std::string_view key) {
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
   const auto it = cache.entries.find(key);
-  if (it == cache.entries.end() || it->second.size() != rest_value_size(d_.get())) return false;
-  const char* v = it->second.data();
+  if (it == cache.entries.end() || it->second.value.size() != rest_value_size(d_.get()))
+    return false;
+  const char* v = it->second.value.data();
   std::memcpy(reinterpret_cast<char*>(d_.get()) + head_begin, v, head_end - head_begin);
   v += head_end - head_begin;
   std::memcpy(d_->buffer, v, static_cast<std::size_t>(d_->nbuffer));
@@ -281,22 +289,21 @@ void MujocoPlant::keep_rest(std::string_view key) {
   for (const Eigen::Vector3d& f : contact_force_) append_bytes(value, f.data(), 3 * sizeof(double));
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
-  cache.insert(std::string(key), std::move(value), false);
+  cache.insert(key, std::move(value), false);
 }
 
 std::string export_rest_states() {
   RestCache& cache = rest_cache();
   const std::lock_guard lock(cache.mutex);
   std::string out;
-  for (const std::string& key : cache.added) {
-    const auto it = cache.entries.find(key);
-    if (it == cache.entries.end()) continue;  // evicted
-    const std::uint64_t sizes[2] = {key.size(), it->second.size()};
+  for (const RestCache::Map::iterator& it : cache.order) {
+    if (it->second.exported) continue;
+    it->second.exported = true;
+    const std::uint64_t sizes[2] = {it->first.size(), it->second.value.size()};
     append_bytes(out, sizes, sizeof sizes);
-    append_bytes(out, key.data(), key.size());
-    append_bytes(out, it->second.data(), it->second.size());
+    append_bytes(out, it->first.data(), it->first.size());
+    append_bytes(out, it->second.value.data(), it->second.value.size());
   }
-  cache.added.clear();
   return out;
 }
 
@@ -308,10 +315,8 @@ void import_rest_states(std::string_view bytes) {
     std::memcpy(sizes, bytes.data(), sizeof sizes);
     bytes.remove_prefix(sizeof sizes);
     if (bytes.size() < sizes[0] + sizes[1]) return;  // truncated: ignored
-    std::string key(bytes.substr(0, sizes[0]));
-    std::string value(bytes.substr(sizes[0], sizes[1]));
+    cache.insert(bytes.substr(0, sizes[0]), std::string(bytes.substr(sizes[0], sizes[1])), true);
     bytes.remove_prefix(sizes[0] + sizes[1]);
-    cache.insert(std::move(key), std::move(value), true);
   }
 }
 

@@ -213,10 +213,12 @@ SweepRow planned_row(const Plan& p, bool refine, std::size_t group, std::size_t 
 }
 
 // Runs the rows in worker processes and appends each to the store as it ends. A worker
-// sends back its row's JSON (one line); the model is compiled once, in this process, and
-// the workers copy it. Their settled rests are not sent back: at about 1 MB each (the
-// model's bytes as the key, mjData's buffer) the transfer and the parent's growth cost
-// more than the 0.5 s rest a hit saves (measured: +45 ms of CPU per 20 s run).
+// (one a job slot) runs row after row and sends back each row's JSON (one line); the model
+// is compiled once, in this process, and each worker copies it, then keeps its allocations
+// and its rest cache from row to row (rows of one model and pose, e.g. other controllers at
+// the same friction, skip the rest). Rests are not sent back to this process: at about
+// 250 KB each the transfer, and every later worker's copy, cost more than the 0.5 s of
+// physics a hit saves.
 void run_rows(const Plan& p, SweepStore& store, const std::vector<SweepRow>& rows,
               ProgressBar& bar) {
   run_jobs(

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <span>
 #include <stdexcept>
 #include <tuple>
 
+#include "skidpad/app/log_sink.hpp"
 #include "skidpad/app/metrics.hpp"
 #include "skidpad/app/scenario_io.hpp"
 #include "skidpad/study/sweep_grid.hpp"
@@ -57,19 +59,35 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-}  // namespace
+// The largest value of one column (as std::max_element picks it), if the log has the
+// column and a row.
+class ColumnMax final : public LogSink {
+ public:
+  explicit ColumnMax(std::string name) : name_(std::move(name)) {}
+  void begin(const std::vector<std::string>& columns, std::size_t) override {
+    const auto it = std::find(columns.begin(), columns.end(), name_);
+    column_ = it == columns.end() ? std::nullopt
+                                  : std::optional<std::size_t>(static_cast<std::size_t>(it - columns.begin()));
+  }
+  void append(std::span<const double> row) override {
+    if (!column_) return;
+    const double x = row[*column_];
+    if (!max_ || *max_ < x) max_ = x;
+  }
+  std::optional<double> max() const { return max_; }
 
-bool SweepRow::operator<(const SweepRow& o) const {
-  if (refine != o.refine) return !refine;
-  return refine ? std::tie(group, point) < std::tie(o.group, o.point) : point < o.point;
-}
+ private:
+  std::string name_;
+  std::optional<std::size_t> column_;
+  std::optional<double> max_;
+};
 
-void fill_row(SweepRow& row, const RunResult& run, const Scenario& scenario) {
+// The outcome of a finished run: its status by the scenario's metrics.tol_lost (m, its
+// metrics), and the convergence time into that ball.
+void fill_row(SweepRow& row, const RunOutcome& run, const Metrics& m,
+              const std::optional<double>& max_tilt) {
   row.mu_req = finite(run.mu_req);
   if (run.mu_phys) row.mu_phys = finite(*run.mu_phys);
-  MetricsConfig config = scenario.metrics;
-  config.tol_pos = config.tol_lost;  // the convergence time into the ball tracking is judged by
-  const Metrics m = compute_metrics(run, config, scenario.controller.te);
   row.status = m.verdict.status;
   row.failure = m.verdict.reason;
   if (row.status == Status::diverged) return;
@@ -85,13 +103,25 @@ void fill_row(SweepRow& row, const RunResult& run, const Scenario& scenario) {
   const auto left = plant_metric(m, "peak_slip_ratio_left"),
              right = plant_metric(m, "peak_slip_ratio_right");
   if (left && right) row.peak_slip_ratio = std::max(*left, *right);
-  const std::vector<double> tilt = run.log.column("tilt_rad");
-  if (!tilt.empty()) row.max_tilt = finite(*std::max_element(tilt.begin(), tilt.end()));
+  if (max_tilt) row.max_tilt = finite(*max_tilt);
+}
+
+}  // namespace
+
+bool SweepRow::operator<(const SweepRow& o) const {
+  if (refine != o.refine) return !refine;
+  return refine ? std::tie(group, point) < std::tie(o.group, o.point) : point < o.point;
 }
 
 void run_row(SweepRow& row, const Scenario& scenario) {
-  try {
-    fill_row(row, simulate(scenario), scenario);
+  try {  // the metrics and the tilt as the rows come: no log is kept
+    MetricsConfig config = scenario.metrics;
+    config.tol_pos = config.tol_lost;  // the convergence time into the ball tracking is judged by
+    MetricsAccumulator metrics(config, scenario.controller.te);
+    ColumnMax tilt("tilt_rad");
+    LogTee log{&metrics, &tilt};
+    const RunOutcome run = simulate(scenario, log);
+    fill_row(row, run, metrics.finish(run), tilt.max());
   } catch (const std::exception& e) {  // a set-up the parent's checks did not catch
     row.status = Status::error;
     row.failure = e.what();

@@ -145,13 +145,14 @@ class MujocoPlant final : public Plant {
 };
 
 // The settled rest before t = 0 is cached per process, keyed by the whole configured model
-// (its bytes, friction and gravity included) and the initial pose: a plant built again for
+// (its sizes, options and arrays, friction and gravity included; not the texture pixels, which
+// no physics reads) and the initial pose: a plant built again for
 // the same model and pose starts from the cached state (the whole of mjData after the rest:
 // every array and counter; and the rest's contact forces), bit for bit what the 0.5 s rest
 // would give. At most 64 entries, the oldest dropped first.
 // export_rest_states() gives the entries this process added since its last export, as bytes
-// for import_rest_states() in another process: a sweep's worker sends them back to the
-// parent, whose later workers inherit them.
+// for import_rest_states() in another process (a process forked after the import inherits
+// them).
 std::string export_rest_states();
 void import_rest_states(std::string_view bytes);
 

@@ -42,11 +42,10 @@ struct SweepRow {
   bool passes() const { return status == Status::ok; }
 };
 
-// Runs `scenario` and fills the row's outcome. Exceptions from the run become an error row.
+// Runs `scenario` and fills the row's outcome: its status by the scenario's metrics.tol_lost,
+// and the convergence time into that ball; the metrics are computed as the run goes (no log
+// kept). Exceptions from the run become an error row.
 void run_row(SweepRow& row, const Scenario& scenario);
-// The outcome of a finished run: its status by the scenario's metrics.tol_lost, and the
-// convergence time into that ball.
-void fill_row(SweepRow& row, const RunResult& run, const Scenario& scenario);
 
 // keys: the other varied keys, naming `values`. Objects are flat, in column order, with
 // numbers where a value parses as one and null for absent metrics.
