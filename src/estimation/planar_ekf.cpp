@@ -1,6 +1,8 @@
 #include "skidpad/estimation/planar_ekf.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>  // inverse()
+#include <array>
 #include <cmath>
 
 #include "skidpad/core/frames.hpp"
@@ -44,41 +46,52 @@ SkidStep skid_step(const EkfModel& m, double v_x, double v_y, double omega, doub
 
 double theta_mid(const EkfState& x, double omega, double dt) { return x[TH] + 0.5 * omega * dt; }
 
+// An entry of G = F - I, F = d ekf_transition / dx: F is the identity plus these 15.
+struct JacobianEntry {
+  int row, col;
+  double value;
+};
+
+// The transition and its Jacobian, computed together (they share the skid step).
+struct LinearisedStep {
+  EkfState next;
+  std::array<JacobianEntry, 15> G;
+};
+
+LinearisedStep linearised_step(const EkfModel& model, const EkfState& x, const ImuInput& u,
+                               double dt) {
+  const double omega = u.gyro_z - x[BG];  // [rad/s]
+  const double th = theta_mid(x, omega, dt);
+  const Eigen::Vector2d et = e_t(th), el = e_l(th);  // d e_t / d th = e_l, d e_l / d th = -e_t
+  const double c = x[VX] - model.d * omega;
+  SkidStep skid{x[VX], 1.0, 0.0, 0.0};  // random walk
+  if (model.skid == SkidModel::skid) skid = skid_step(model, x[VX], x[VY], omega, dt);
+  LinearisedStep s;
+  s.next = x;
+  s.next.segment<2>(PX) += dt * (c * et + x[VY] * el);
+  s.next[TH] = x[TH] + omega * dt;
+  s.next[VX] = skid.value;
+  s.next[VY] = x[VY] + dt * (u.accel_y - x[BA] - omega * x[VX]);
+  const Eigen::Vector2d d_th = dt * (c * el - x[VY] * et);           // dp+/d theta_m
+  const Eigen::Vector2d d_bg = dt * model.d * et - 0.5 * dt * d_th;  // omega = gyro - b_g
+  s.G = {{{PX, TH, d_th.x()},   {PY, TH, d_th.y()},    {PX, VX, dt * et.x()},
+          {PY, VX, dt * et.y()}, {PX, VY, dt * el.x()}, {PY, VY, dt * el.y()},
+          {PX, BG, d_bg.x()},   {PY, BG, d_bg.y()},    {TH, BG, -dt},
+          {VX, VX, skid.d_vx - 1.0}, {VX, VY, skid.d_vy}, {VX, BG, -skid.d_omega},
+          {VY, VX, -dt * omega}, {VY, BG, dt * x[VX]},  {VY, BA, -dt}}};
+  return s;
+}
+
 }  // namespace
 
 EkfState ekf_transition(const EkfModel& model, const EkfState& x, const ImuInput& u, double dt) {
-  const double omega = u.gyro_z - x[BG];  // [rad/s]
-  const double th = theta_mid(x, omega, dt);
-  EkfState n = x;
-  n.segment<2>(PX) += dt * ((x[VX] - model.d * omega) * e_t(th) + x[VY] * e_l(th));
-  n[TH] = x[TH] + omega * dt;
-  if (model.skid == SkidModel::skid) n[VX] = skid_step(model, x[VX], x[VY], omega, dt).value;
-  n[VY] = x[VY] + dt * (u.accel_y - x[BA] - omega * x[VX]);
-  return n;
+  return linearised_step(model, x, u, dt).next;
 }
 
 EkfCov ekf_transition_jacobian(const EkfModel& model, const EkfState& x, const ImuInput& u,
                                double dt) {
-  const double omega = u.gyro_z - x[BG];
-  const double th = theta_mid(x, omega, dt);
-  const Eigen::Vector2d et = e_t(th), el = e_l(th);  // d e_t / d th = e_l, d e_l / d th = -e_t
-  const double c = x[VX] - model.d * omega;
-  const Eigen::Vector2d d_th = dt * (c * el - x[VY] * et);  // dp+/d theta_m
   EkfCov F = EkfCov::Identity();
-  F.block<2, 1>(PX, TH) = d_th;
-  F.block<2, 1>(PX, VX) = dt * et;
-  F.block<2, 1>(PX, VY) = dt * el;
-  F.block<2, 1>(PX, BG) = dt * model.d * et - 0.5 * dt * d_th;  // omega = gyro - b_g
-  F(TH, BG) = -dt;
-  if (model.skid == SkidModel::skid) {
-    const SkidStep s = skid_step(model, x[VX], x[VY], omega, dt);
-    F(VX, VX) = s.d_vx;
-    F(VX, VY) = s.d_vy;
-    F(VX, BG) = -s.d_omega;
-  }
-  F(VY, VX) = -dt * omega;
-  F(VY, BG) = dt * x[VX];
-  F(VY, BA) = -dt;
+  for (const JacobianEntry& g : linearised_step(model, x, u, dt).G) F(g.row, g.col) += g.value;
   return F;
 }
 
@@ -103,9 +116,14 @@ PlanarEkf::PlanarEkf(const EkfModel& model, const EkfProcessNoise& q, double gat
       P_(P0) {}
 
 void PlanarEkf::predict(const ImuInput& u, double dt) {
-  const EkfCov F = ekf_transition_jacobian(model_, x_, u, dt);
-  x_ = ekf_transition(model_, x_, u, dt);
-  P_ = F * P_ * F.transpose();
+  const LinearisedStep s = linearised_step(model_, x_, u, dt);
+  x_ = s.next;
+  // P+ = F P F' with F = I + G: FP = P + G P by rows, then P+ = FP + FP G' by columns
+  // (240 multiply-adds; two dense 8 x 8 products take 1024).
+  EkfCov FP = P_;
+  for (const JacobianEntry& g : s.G) FP.row(g.row) += g.value * P_.row(g.col);
+  P_ = FP;
+  for (const JacobianEntry& g : s.G) P_.col(g.row) += g.value * FP.col(g.col);
   const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, q_.v_x, q_.v_y, q_.b_g, q_.b_a, q_.k_e};
   for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * dt;
 }
@@ -114,16 +132,22 @@ template <int M>
 bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu,
                        const Eigen::Matrix<double, M, ekf_dim>& H,
                        const Eigen::Matrix<double, M, M>& R) {
+  using MatMM = Eigen::Matrix<double, M, M>;
   const Eigen::Matrix<double, ekf_dim, M> PHt = P_ * H.transpose();
-  const Eigen::Matrix<double, M, M> S = H * PHt + R;
-  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  const MatMM S = H * PHt + R;
+  const Eigen::LLT<MatMM> llt(S);
   if (llt.info() != Eigen::Success) return false;
   const double d2 = nu.dot(llt.solve(nu));  // squared Mahalanobis distance
   if (!(d2 <= gate_chi2_[M - 1])) return false;
-  const Eigen::Matrix<double, ekf_dim, M> K = llt.solve(PHt.transpose()).transpose();
+  // S is M x M (M <= 3) and positive definite: its closed-form inverse is cheaper than a
+  // triangular solve with 8 right-hand sides.
+  const Eigen::Matrix<double, ekf_dim, M> K = PHt * MatMM(S.inverse());
   x_ += K * nu;
-  const EkfCov IKH = EkfCov::Identity() - K * H;  // Joseph form: stays symmetric, PSD
-  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  // Joseph form (I - K H) P (I - K H)' + K R K' (symmetric, PSD for any K), with the
+  // products grouped through the 8 x M factors: A = (I - K H) P = P - K (P H')' as P is
+  // symmetric, then A (I - K H)' = A - (A H') K'.
+  const EkfCov A = P_ - K * PHt.transpose();
+  P_ = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
   return true;
 }
 
