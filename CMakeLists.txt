@@ -59,7 +59,9 @@ set_target_properties(skidpad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(skidpad PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_link_libraries(skidpad
   PUBLIC Eigen3::Eigen mujoco::mujoco nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::OSMesa PkgConfig::Deflate Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::Deflate Threads::Threads ${CMAKE_DL_LIBS})
+# OSMesa's headers only: the library is loaded when a process first renders (gl_context.cpp).
+target_include_directories(skidpad PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMesa,INTERFACE_INCLUDE_DIRECTORIES>)
 
 add_executable(skidpad_cli src/cli/main.cpp)
 set_target_properties(skidpad_cli PROPERTIES OUTPUT_NAME skidpad)
@@ -84,7 +86,6 @@ find_dependency(tomlplusplus)
 find_dependency(PNG)
 find_dependency(Threads)
 find_dependency(PkgConfig)
-pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)
 include("${CMAKE_CURRENT_LIST_DIR}/skidpadTargets.cmake")
 # The installed models/ and scenarios/ (the library also finds them itself).

@@ -1,7 +1,5 @@
 #include "skidpad/render/renderer.hpp"
 
-#include <GL/gl.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -123,6 +121,8 @@ Renderer::Renderer(const mjModel* m, const RenderConfig& config, SceneDecor deco
     kept = simplify(points, tol);
   }
   for (std::size_t i : kept) path_.push_back({decor.t[i], points[i]});
+  const float* colours[3] = {path_behind_rgba, path_ahead_rgba, trail_rgba};
+  for (int i = 0; i < 3; ++i) std::copy(colours[i], colours[i] + 4, lines_[i].rgba);
 
   scene_.reset(new mjvScene);
   mjv_defaultScene(scene_.get());
@@ -243,62 +243,29 @@ void Renderer::add_decor(const FrameInfo& info) {
   add_geom(mjGEOM_SPHERE, size, pos, marker_rgba);
 }
 
-void Renderer::draw_lines(const FrameInfo& info) const {
+void Renderer::draw_lines(const FrameInfo& info) {
+  for (LineBatch& b : lines_) b.xyz.clear();
+  const auto segment = [](LineBatch& b, const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                          double z) {
+    for (const Eigen::Vector2d* e : {&p, &q})
+      b.xyz.insert(b.xyz.end(), {float(e->x()), float(e->y()), float(z)});
+  };
   // The path behind M_r dim, ahead of it bright, split at M_r itself; then the trail.
   const auto ahead = std::upper_bound(path_.begin(), path_.end(), info.t,
                                       [](double t, const PathPoint& q) { return t < q.t; });
-  const auto draw = [&] {
-    glBegin(GL_LINES);
-    glColor4fv(path_behind_rgba);
-    for (auto q = path_.begin(); q != path_.end() && std::next(q) != path_.end(); ++q) {
-      const auto next = std::next(q);
-      if (next > ahead) break;
-      glVertex3d(q->p.x(), q->p.y(), line_z);
-      const Eigen::Vector2d& b = next == ahead ? info.p_WMr : next->p;
-      glVertex3d(b.x(), b.y(), line_z);
+  for (auto q = path_.begin(); q != path_.end() && std::next(q) != path_.end(); ++q) {
+    const auto next = std::next(q);
+    if (next == ahead) {
+      segment(lines_[0], q->p, info.p_WMr, line_z);
+      segment(lines_[1], info.p_WMr, next->p, line_z);
+    } else {
+      segment(lines_[next < ahead ? 0 : 1], q->p, next->p, line_z);
     }
-    glColor4fv(path_ahead_rgba);
-    for (auto q = ahead == path_.begin() ? ahead : std::prev(ahead);
-         q != path_.end() && std::next(q) != path_.end(); ++q) {
-      const Eigen::Vector2d& a = std::next(q) == ahead ? info.p_WMr : q->p;
-      glVertex3d(a.x(), a.y(), line_z);
-      glVertex3d(std::next(q)->p.x(), std::next(q)->p.y(), line_z);
-    }
-    glColor4fv(trail_rgba);
-    const std::vector<Eigen::Vector2d>& trail = trail_.vertices();
-    for (std::size_t i = 1; i < trail.size(); ++i) {
-      glVertex3d(trail[i - 1].x(), trail[i - 1].y(), 2.0 * line_z);
-      glVertex3d(trail[i].x(), trail[i].y(), 2.0 * line_z);
-    }
-    glEnd();
-  };
-  // mjr_render leaves the camera's projection and modelview loaded, the depth test on
-  // (GL_LEQUAL) and its offscreen buffer bound.
-  glPushAttrib(GL_ENABLE_BIT | GL_LINE_BIT | GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT |
-               GL_TEXTURE_BIT);
-  glDisable(GL_LIGHTING);
-  glActiveTexture(GL_TEXTURE0);
-  glDisable(GL_TEXTURE_2D);
-  glLineWidth(3.0f * context_.con()->lineWidth);  // as mjr_render draws mjGEOM_LINE
-  draw();  // unlit, as MuJoCo's line geoms
-  if (scene_->flags[mjRND_SHADOW] && context_.con()->shadowFBO) {
-    // Once more, modulated by the light's shadow map and added, as mjr_render's shadow pass
-    // does for line geoms (the map and its eye planes are still those of the last
-    // shadow-casting light).
-    glActiveTexture(GL_TEXTURE1);
-    glEnable(GL_TEXTURE_2D);
-    glEnable(GL_TEXTURE_GEN_S);
-    glEnable(GL_TEXTURE_GEN_T);
-    glEnable(GL_TEXTURE_GEN_R);
-    glEnable(GL_TEXTURE_GEN_Q);
-    glBindTexture(GL_TEXTURE_2D, context_.con()->shadowTex);
-    glEnable(GL_ALPHA_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE);
-    draw();
   }
-  glPopAttrib();
-  glActiveTexture(GL_TEXTURE0);
+  const std::vector<Eigen::Vector2d>& trail = trail_.vertices();
+  for (std::size_t i = 1; i < trail.size(); ++i)
+    segment(lines_[2], trail[i - 1], trail[i], 2.0 * line_z);
+  context_.draw_lines(lines_, scene_->flags[mjRND_SHADOW]);
 }
 
 void Renderer::draw_overlay(const FrameInfo& info, Image& out) const {

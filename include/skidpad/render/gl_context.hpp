@@ -1,10 +1,13 @@
 #pragma once
 // An OSMesa off-screen OpenGL context with MuJoCo's rendering context on it: no X server,
 // no window. As MuJoCo 2.2.2's sample/record.cc, rendering into the off-screen buffer.
+// libOSMesa is loaded (dlopen) when the first context is made, not linked: it brings LLVM,
+// about 70 ms of start-up that a process which does not render should not pay.
 
 #include <mujoco/mujoco.h>
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "skidpad/render/image.hpp"
@@ -13,13 +16,20 @@ struct osmesa_context;  // <GL/osmesa.h>'s OSMesaContext points to it
 
 namespace skidpad {
 
+// Line segments of one colour: each segment's two ends, world frame [m].
+struct LineBatch {
+  float rgba[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+  std::vector<float> xyz;  // x0 y0 z0 x1 y1 z1 per segment
+};
+
 class GlContext {
  public:
   // Creates a context whose off-screen buffer holds width x height pixels with `samples`
   // multisamples. visual.global.offwidth/offheight and visual.quality.offsamples are set on
   // a copy of `m` before mjr_makeContext, so `m` itself is not changed.
   // Throws std::invalid_argument("render.width: ...") for a size validate_image_size
-  // rejects, std::runtime_error if OpenGL cannot provide the buffer.
+  // rejects, std::runtime_error if libOSMesa cannot be loaded or OpenGL cannot provide the
+  // buffer.
   GlContext(const mjModel* m, int width, int height, int samples, int fontscale);
   ~GlContext();
   GlContext(const GlContext&) = delete;
@@ -27,6 +37,14 @@ class GlContext {
 
   // Binds this context to the calling thread if it is not already.
   void make_current();
+
+  // Draws `batches` as GL_LINES over the frame mjr_render has just drawn (its camera, depth
+  // buffer and off-screen buffer), lit as mjr_render lights mjGEOM_LINE geoms: unlit colour,
+  // 3 * lineWidth px wide; with `shadows` (mjRND_SHADOW), once more modulated by the shadow
+  // map and added, as its shadow pass does (exact for one shadow-casting light: the map and
+  // its eye planes are those of the last). A few draws however many segments: llvmpipe
+  // keeps about 10 KB a draw for the frame.
+  void draw_lines(std::span<const LineBatch> batches, bool shadows) const;
 
   const mjrContext* con() const { return con_.get(); }
   mjrRect viewport() const { return {0, 0, width_, height_}; }

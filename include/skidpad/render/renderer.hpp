@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <memory>
 #include <string>
@@ -86,10 +87,10 @@ class Renderer {
   void add_decor(const FrameInfo& info);
   void add_patch(const FrictionPatch& p, double z);
   mjvGeom* add_geom(int type, const mjtNum size[3], const mjtNum pos[3], const float rgba[4]);
-  // The path and trail: a few OpenGL draws over mjr_render's frame, not a MuJoCo line geom
-  // per segment (llvmpipe keeps about 10 KB a draw for the frame: memory would grow with the
-  // path and trail drawn, so with the run's length).
-  void draw_lines(const FrameInfo& info) const;
+  // The path and trail, as three batches of lines over mjr_render's frame, not a MuJoCo
+  // line geom per segment (llvmpipe keeps about 10 KB a draw for the frame: memory would
+  // grow with the path and trail drawn, so with the run's length).
+  void draw_lines(const FrameInfo& info);
   void draw_overlay(const FrameInfo& info, Image& out) const;
 
   const mjModel* m_;
@@ -111,6 +112,7 @@ class Renderer {
   Eigen::Vector3d lookat_ = Eigen::Vector3d::Zero();  // follow camera lookat, world [m]
   double heading_ = 0.0;                         // follow camera's filtered heading [rad]
   Trail trail_;  // past positions of M, world frame [m]
+  std::array<LineBatch, 3> lines_;  // the path behind M_r, ahead of it, the trail
 };
 
 }  // namespace skidpad
