@@ -1,7 +1,14 @@
 #include "skidpad/app/figure.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -186,16 +193,96 @@ std::string FigureData::script(const std::string& title, const std::string& dat,
   return gp.str();
 }
 
-bool run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
+namespace {
+
+void warn_no_gnuplot() {
   static bool warned = false;
+  if (!warned) std::cerr << "skidpad: gnuplot not found: no figure drawn (the data is kept)\n";
+  warned = true;
+}
+
+}  // namespace
+
+bool run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    if (!warned) std::cerr << "skidpad: gnuplot not found: no figure drawn (the data is kept)\n";
-    warned = true;
+    warn_no_gnuplot();
     return false;
   }
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot " + script + " 2>/dev/null";
   if (std::system(cmd.c_str()) != 0) {
     std::cerr << "skidpad: gnuplot failed on " << (dir / script).string() << "\n";
+    return false;
+  }
+  return true;
+}
+
+GnuplotProcess::GnuplotProcess(const std::filesystem::path& dir) : dir_(dir) {
+  // A socket, not a pipe, for its standard input: send(MSG_NOSIGNAL) to a gnuplot that has
+  // died fails with EPIPE instead of raising SIGPIPE.
+  int ends[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) {
+    spawn_error_ = errno;
+    return;
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, ends[1], STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addchdir_np(&actions, dir_.c_str());
+  char name[] = "gnuplot";
+  char* argv[] = {name, nullptr};
+  pid_t pid = -1;
+  spawn_error_ = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(ends[1]);
+  if (spawn_error_ != 0) {
+    ::close(ends[0]);
+    return;
+  }
+  pid_ = pid;
+  input_ = ends[0];
+  // A throw-away plot: pngcairo's fonts are loaded once per process.
+  send("set terminal pngcairo font 'Sans,10' noenhanced\nset output '/dev/null'\n"
+       "plot 0 notitle\nset output\nreset\n");
+}
+
+GnuplotProcess::~GnuplotProcess() {
+  if (input_ >= 0) ::close(input_);
+  if (pid_ > 0) {
+    ::kill(pid_, SIGTERM);
+    ::waitpid(pid_, nullptr, 0);
+  }
+}
+
+bool GnuplotProcess::send(const std::string& text) {
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = ::send(input_, text.data() + done, text.size() - done, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+bool GnuplotProcess::draw(const std::string& script) {
+  if (pid_ < 0) {
+    if (spawn_error_ == ENOENT) {
+      warn_no_gnuplot();
+    } else {
+      std::cerr << "skidpad: cannot start gnuplot (" << std::strerror(spawn_error_) << ")\n";
+    }
+    return false;
+  }
+  const bool sent = send("load " + quote(script) + "\n");
+  ::close(input_);  // end of its input: gnuplot exits once the script is drawn
+  input_ = -1;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  }
+  pid_ = -1;
+  if (!sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "skidpad: gnuplot failed on " << (dir_ / script).string() << "\n";
     return false;
   }
   return true;
