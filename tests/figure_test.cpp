@@ -59,5 +59,28 @@ TEST(FigureData, DecimatedFigureLooksLikeTheFullOne) {
   EXPECT_LT(differ / pixels, 0.05);
 }
 
+// gnuplot started ahead of its script draws it into the working directory; a script that
+// fails, a gnuplot not on PATH and one never asked to draw all end without a figure or a hang.
+TEST(GnuplotProcess, DrawsAScriptGivenLaterAndFailsLikeRunGnuplot) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const test::ScratchDir dir;
+  std::ofstream(dir.path() / "ok.gp") << "set terminal pngcairo size 200,100\n"
+                                         "set output 'ok.png'\nplot x\n";
+  std::ofstream(dir.path() / "bad.gp") << "plot no_such_function(x)\n";
+  GnuplotProcess ok(dir.path());
+  GnuplotProcess bad(dir.path());
+  EXPECT_TRUE(ok.draw("ok.gp"));
+  const Image png = read_png(dir.path() / "ok.png");
+  EXPECT_EQ(png.width, 200);
+  EXPECT_EQ(png.height, 100);
+  EXPECT_FALSE(bad.draw("bad.gp"));
+  { GnuplotProcess unused(dir.path()); }  // stopped, not waited for forever
+  const std::string path = std::getenv("PATH");
+  ::setenv("PATH", dir.path().c_str(), 1);  // no gnuplot there
+  GnuplotProcess missing(dir.path());
+  ::setenv("PATH", path.c_str(), 1);
+  EXPECT_FALSE(missing.draw("ok.gp"));
+}
+
 }  // namespace
 }  // namespace skidpad
