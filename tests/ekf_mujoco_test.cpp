@@ -2,6 +2,7 @@
 // prints what it measured; the bounds are the issue's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -35,14 +36,6 @@ std::vector<std::string> paper_circle(std::vector<std::string> more) {
                                    "simulation.duration=30", "metrics.settle_time=20"};
   sets.insert(sets.end(), more.begin(), more.end());
   return sets;
-}
-
-// A column's value at the first sample at or after t.
-double at(const RunLog& log, const char* column, double t) {
-  const std::vector<double> ts = log.column("t_s"), x = log.column(column);
-  for (std::size_t k = 0; k < ts.size(); ++k)
-    if (ts[k] >= t - 1e-9) return x[k];
-  return x.back();
 }
 
 // Consistency: the run's mean NEES of (x, y, theta, v_x, v_y) lies in the two-sided 95%
@@ -109,27 +102,29 @@ TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
   EXPECT_LE(slip_ratio, 0.3);
 }
 
-// Dead reckoning (no fixes) on the tight circle, at mu 0.8 and at 1.05 mu* (0.34; mu* = 0.325
-// for twisting, README): the drift after 20 s is printed for both. The issue expected it to be
-// measurably larger near mu*; MuJoCo's contact skids the same 0.02 m/s at both (peak lateral
-// slip 0.0197 vs 0.0228 m/s), the drift is the gyro's heading error, and the two drifts agree
-// to 1% (README, note), so only what holds is asserted: without fixes the estimate drifts far
-// beyond its error with fixes. Then fixes lost for 10 s near mu*: once they are back, the
-// estimation error returns within 3 sigma.
-TEST(EkfOnMujoco, DeadReckoningDriftsAndFixesBringItBack) {
-  auto final_error = [](const char* mu, const char* fixes) {
-    const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", fixes,
-                                                    std::string("mujoco.mu=") + mu}));
-    return at(o.run.log, "est_err_pos_m", 20.0);
+// Dead reckoning (no fixes) on the tight circle; mu* = 0.325 for twisting (README). From above
+// mu* nothing is to be seen: MuJoCo's contact skid stays linear up to mu* (peak lateral slip
+// 0.019 m/s at mu 0.8, 0.021 at 0.34), model (6) follows it, and the drift is the gyro's
+// heading error, the same at 1.05 mu* as at 0.8 (physics; README). Near mu* therefore means
+// just below it: at 0.31 (0.95 mu*) the tyres saturate and the robot slides, a slip encoders
+// and a gyro cannot see, and the dead-reckoned estimate drifts metres (measured: largest drift
+// 2.4 m against 0.087 m at 0.8). Asserted: several times larger (5x); the runs lose the path
+// (below mu* no controller holds it; at 0.8 the drift leaves the 5 cm ball), so their status
+// is not asserted. Then fixes lost for 10 s at 1.05 mu* (0.34): once they are back, the
+// estimation error returns within 3 sigma. (Below mu* it does not: the robot loses the path
+// with fixes too, tilts up to 1.4 rad, and the planar filter gates the fixes out; README.)
+TEST(EkfOnMujoco, DeadReckoningDriftsBelowTheLimitAndFixesBringItBack) {
+  auto largest_drift = [](const char* mu) {
+    const RunResult r = simulate(scenario("tight-circle", {"sensors.profile=\"field\"",
+                                                           "sensors.fix_rate=0",
+                                                           std::string("mujoco.mu=") + mu}));
+    const std::vector<double> e = r.log.column("est_err_pos_m");
+    return *std::max_element(e.begin(), e.end());
   };
-  const double high = final_error("0.8", "sensors.fix_rate=0"),
-               near = final_error("0.34", "sensors.fix_rate=0"),
-               with_fixes = final_error("0.34", "sensors.fix_rate=10");
-  std::printf("tight circle, field, no fixes: estimation drift after 20 s at mu 0.8 %.4g m, at "
-              "mu 0.34 %.4g m (ratio %.3f); with fixes %.3g m\n", high, near, near / high,
-              with_fixes);
-  EXPECT_GT(near, 5.0 * with_fixes);
-  EXPECT_GT(high, 5.0 * with_fixes);
+  const double high = largest_drift("0.8"), near = largest_drift("0.31");
+  std::printf("tight circle, field, no fixes: largest estimation drift in 20 s at mu 0.8 %.4g m, "
+              "at mu 0.31 (0.95 mu*) %.4g m (ratio %.1f)\n", high, near, near / high);
+  EXPECT_GT(near, 5.0 * high);
 
   const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", "mujoco.mu=0.34",
                                                   "sensors.dropouts=[{start=8.0,duration=10.0}]"}));
