@@ -69,17 +69,17 @@ TEST(GnuplotProcess, DrawsAScriptGivenLaterAndFailsLikeRunGnuplot) {
   std::ofstream(dir.path() / "bad.gp") << "plot no_such_function(x)\n";
   GnuplotProcess ok(dir.path());
   GnuplotProcess bad(dir.path());
-  EXPECT_TRUE(ok.draw("ok.gp"));
+  EXPECT_TRUE(ok.draw({"ok.gp"}));
   const Image png = read_png(dir.path() / "ok.png");
   EXPECT_EQ(png.width, 200);
   EXPECT_EQ(png.height, 100);
-  EXPECT_FALSE(bad.draw("bad.gp"));
+  EXPECT_FALSE(bad.draw({"bad.gp"}));
   { GnuplotProcess unused(dir.path()); }  // stopped, not waited for forever
   const std::string path = std::getenv("PATH");
   ::setenv("PATH", dir.path().c_str(), 1);  // no gnuplot there
   GnuplotProcess missing(dir.path());
   ::setenv("PATH", path.c_str(), 1);
-  EXPECT_FALSE(missing.draw("ok.gp"));
+  EXPECT_FALSE(missing.draw({"ok.gp"}));
 }
 
 }  // namespace

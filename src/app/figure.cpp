@@ -265,7 +265,7 @@ bool GnuplotProcess::send(const std::string& text) {
   return true;
 }
 
-bool GnuplotProcess::draw(const std::string& script) {
+bool GnuplotProcess::draw(const std::vector<std::string>& scripts) {
   if (pid_ < 0) {
     if (spawn_error_ == ENOENT) {
       warn_no_gnuplot();
@@ -274,7 +274,12 @@ bool GnuplotProcess::draw(const std::string& script) {
     }
     return false;
   }
-  const bool sent = send("load " + quote(script) + "\n");
+  std::string commands, names;
+  for (const std::string& script : scripts) {
+    commands += (commands.empty() ? "" : "reset\n") + ("load " + quote(script) + "\n");
+    names += (names.empty() ? "" : ", ") + (dir_ / script).string();
+  }
+  const bool sent = send(commands);
   ::close(input_);  // end of its input: gnuplot exits once the script is drawn
   input_ = -1;
   int status = 0;
@@ -282,7 +287,7 @@ bool GnuplotProcess::draw(const std::string& script) {
   }
   pid_ = -1;
   if (!sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::cerr << "skidpad: gnuplot failed on " << (dir_ / script).string() << "\n";
+    std::cerr << "skidpad: gnuplot failed on " << names << "\n";
     return false;
   }
   return true;

@@ -66,7 +66,7 @@ Metrics RunWriter::finish(const RunOutcome& run) {
     gp << figure_->script(title, "figure.dat", "figure.png");
     if (!gp.flush()) throw std::runtime_error((dir_ / "figure.gp").string() + ": write failed");
     gp.close();
-    gnuplot_->draw("figure.gp");
+    gnuplot_->draw({"figure.gp"});
   }
   return m;
 }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -427,6 +428,10 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
            << (p.shard ? "shard " + p.shard->text() + ", " : std::string()) << todo.size()
            << " grid runs to do, " << store.rows().size() << " rows done before, " << p.jobs
            << " workers\n";
+  // Started now, gnuplot loads its fonts while the rows run (on another core if there is one)
+  // and only draws at the end.
+  std::optional<GnuplotProcess> gnuplot;
+  if (!p.shard && (!p.paper || has_basin(p.grid))) gnuplot.emplace(p.out);
   if (!todo.empty()) {
     ProgressBar grid_bar(ProgressStyle::runs("grid"), todo.size(), progress, tty);
     run_rows(p, store, todo, grid_bar);
@@ -482,9 +487,9 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
     report.summary += basin_summary(*basin);
   }
   for (const std::string& f : figures) report.files.push_back(f + ".gp");
-  std::string scripts;  // one gnuplot process draws them all
-  for (const std::string& f : figures) scripts += (scripts.empty() ? "" : " -e reset ") + f + ".gp";
-  if (!figures.empty() && run_gnuplot(p.out, scripts))
+  std::vector<std::string> scripts;  // one gnuplot process draws them all
+  for (const std::string& f : figures) scripts.push_back(f + ".gp");
+  if (!figures.empty() && gnuplot && gnuplot->draw(scripts))
     for (const std::string& f : figures) report.files.push_back(f + ".png");
   return report;
 }

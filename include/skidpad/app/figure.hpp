@@ -93,8 +93,9 @@ class GnuplotProcess {
   GnuplotProcess(const GnuplotProcess&) = delete;
   GnuplotProcess& operator=(const GnuplotProcess&) = delete;
 
-  // Runs `script`, a file in dir, and waits for gnuplot to exit. Once only.
-  bool draw(const std::string& script);
+  // Runs the scripts, files in dir, in order (a reset between two), and waits for gnuplot
+  // to exit. Once only.
+  bool draw(const std::vector<std::string>& scripts);
 
  private:
   bool send(const std::string& text);
