@@ -57,10 +57,6 @@ std::string fixed(double v, const char* format) {
   return buf;
 }
 
-}  // namespace
-
-namespace {
-
 void add_sample(SceneDecor& decor, const ReferenceSample& r) {
   decor.t.push_back(r.t);
   decor.p_WMr.push_back(r.p_WMr);
@@ -202,7 +198,6 @@ mjvGeom* Renderer::add_geom(int type, const mjtNum size[3], const mjtNum pos[3],
   ++scn->ngeom;
   return g;
 }
-
 
 void Renderer::add_patch(const FrictionPatch& p, double z) {
   float rgba[4];
