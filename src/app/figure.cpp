@@ -11,7 +11,6 @@
 #include <csignal>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <sstream>
@@ -204,16 +203,7 @@ void warn_no_gnuplot() {
 }  // namespace
 
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    warn_no_gnuplot();
-    return false;
-  }
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot " + script + " 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "skidpad: gnuplot failed on " << (dir / script).string() << "\n";
-    return false;
-  }
-  return true;
+  return GnuplotProcess(dir).draw({script});
 }
 
 GnuplotProcess::GnuplotProcess(const std::filesystem::path& dir) : dir_(dir) {

@@ -79,13 +79,14 @@ class FigureData final : public LogSink {
   std::string line_;
 };
 
-// Runs gnuplot on `script` in `dir`. False (and a line on stderr, once) when gnuplot is
-// missing or fails: the figure is optional, the run's data is not.
+// Runs gnuplot on `script` in `dir` (a GnuplotProcess drawing at once). False (and a line on
+// stderr) when gnuplot is missing or fails: the figure is optional, the run's data is not.
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& script);
 
 // A gnuplot started before its script exists: it starts and loads pngcairo's fonts (about
-// 0.1 s) on the other core while the run goes, then draw() has it load the script. As
-// run_gnuplot: draw() returns false, with a line on stderr, when gnuplot is missing or fails.
+// 0.1 s) on the other core while the run goes, then draw() has it load the script. draw()
+// returns false, with a line on stderr (once for a missing gnuplot), when gnuplot is missing
+// or fails.
 class GnuplotProcess {
  public:
   explicit GnuplotProcess(const std::filesystem::path& dir);  // gnuplot's working directory
