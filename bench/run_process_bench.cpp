@@ -1,10 +1,12 @@
 // A whole `skidpad run` process (start, model, closed loop, log.csv streamed, metrics,
 // figure.dat and gnuplot's figure.png) of scenarios/paper-circle.toml on the MuJoCo plant,
 // against bare mj_step on the same compiled model for the same steps (the 0.5 s rest and
-// the run). Counters: peak_rss_MB, the child's peak resident memory, so runs of different
-// durations give the memory ratio. Set SKIDPAD_BEFORE to another skidpad binary to measure
-// it beside this one (BM_RunProcessBefore). BM_RenderedRun: the same with --render at
-// 320x240, 30 fps, for the rendered memory ratio.
+// the run): BM_BarePhysics rolls the robot under a constant torque, BM_ReplayPhysics replays
+// the run's own controls (run_replay.hpp: the run's states, so its solver work). Counters:
+// peak_rss_MB, the child's peak resident memory, so runs of different durations give the
+// memory ratio. Set SKIDPAD_BEFORE to another skidpad binary to measure it beside this one
+// (BM_RunProcessBefore). BM_RenderedRun: the same with --render at 320x240, 30 fps, for the
+// rendered memory ratio.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "run_replay.hpp"
 #include "skidpad/app/scenario_io.hpp"
 #include "skidpad/mujoco/mujoco_plant.hpp"
 
@@ -64,8 +67,21 @@ void BM_BarePhysics(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(steps);
 }
 
+void BM_ReplayPhysics(benchmark::State& state) {
+  const bench::RunReplay replay(load_scenario(
+      scenario, {"simulation.plant=\"mujoco\"",
+                 "simulation.duration=" + std::to_string(state.range(0))}));
+  DataPtr d = make_data(replay.model());
+  for (auto _ : state) {
+    replay.replay(d.get());
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  state.counters["steps"] = static_cast<double>(replay.steps());
+}
+
 BENCHMARK(BM_RunProcess)->Arg(60)->Arg(600)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_BarePhysics)->Arg(60)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_ReplayPhysics)->Arg(60)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_RenderedRun)->Arg(12)->Arg(120)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

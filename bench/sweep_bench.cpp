@@ -1,10 +1,12 @@
 // Sweep throughput: a whole `skidpad sweep` process (plan, worker processes, rows, results
 // files and figures) of 24 MuJoCo runs of a 1 m circle, 20 s simulated each, at --jobs 1 and
 // --jobs 2, against bare mj_step on the same compiled model for the same steps (24 times the
-// 0.5 s rest and the 20 s run). ms per run at --jobs 1 over BM_BarePhysics' is the sweep's
-// overhead; runs_per_s at jobs 2 over jobs 1 is the speed-up. Every friction passes, so no
-// bisection runs are added. Set SKIDPAD_BEFORE to another skidpad binary to measure it
-// beside this one (BM_SweepBefore).
+// 0.5 s rest and the 20 s run): BM_BarePhysics rolls the robot under a constant torque,
+// BM_ReplayPhysics replays each run's own controls (run_replay.hpp: the runs' states, so
+// their solver work). ms per run at --jobs 1 over a baseline's is the sweep's overhead;
+// runs_per_s at jobs 2 over jobs 1 is the speed-up. Every friction passes, so no bisection
+// runs are added. Set SKIDPAD_BEFORE to another skidpad binary to measure it beside this one
+// (BM_SweepBefore).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -14,8 +16,10 @@
 #include <fstream>
 
 #include "child_process.hpp"
+#include "run_replay.hpp"
 #include "skidpad/app/scenario_io.hpp"
 #include "skidpad/mujoco/mujoco_plant.hpp"
+#include "skidpad/study/sweep_grid.hpp"
 
 namespace skidpad {
 namespace {
@@ -36,6 +40,7 @@ settle_time = 10.0
 )";
 
 constexpr int runs = 24;
+const std::string mu_range = "0.3:1.0:" + std::to_string(runs);
 
 fs::path bench_dir() {
   static const fs::path dir = [] {
@@ -60,9 +65,8 @@ void sweep(benchmark::State& state, const std::string& binary) {
   int iteration = 0;
   for (auto _ : state) {
     const fs::path out = dir / ("out" + std::to_string(iteration++));
-    if (bench::run_child({binary, "sweep", (dir / "circle.toml").string(), "--mu",
-                          "0.3:1.0:" + std::to_string(runs), "--jobs",
-                          std::to_string(state.range(0)), "--out", out.string()}) < 0.0)
+    if (bench::run_child({binary, "sweep", (dir / "circle.toml").string(), "--mu", mu_range,
+                          "--jobs", std::to_string(state.range(0)), "--out", out.string()}) < 0.0)
       state.SkipWithError("the sweep failed");
     state.PauseTiming();
     fs::remove_all(out);
@@ -90,8 +94,22 @@ void BM_BarePhysics(benchmark::State& state) {
   per_run_counters(state);
 }
 
+void BM_ReplayPhysics(benchmark::State& state) {
+  std::vector<bench::RunReplay> replays;
+  for (const std::string& mu : parse_value_list(mu_range, "--mu"))
+    replays.emplace_back(load_scenario(bench_dir() / "circle.toml",
+                                       {"simulation.plant=\"mujoco\"", "mujoco.mu=" + mu}));
+  DataPtr d = make_data(replays.front().model());
+  for (auto _ : state) {
+    for (const bench::RunReplay& replay : replays) replay.replay(d.get());
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  per_run_counters(state);
+}
+
 BENCHMARK(BM_Sweep)->ArgName("jobs")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
 BENCHMARK(BM_BarePhysics)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
+BENCHMARK(BM_ReplayPhysics)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(8.0);
 
 }  // namespace
 }  // namespace skidpad
