@@ -6,10 +6,14 @@
 // BM_MujocoCircleRun is the whole closed loop of `skidpad run
 // scenarios/paper-circle.toml --plant mujoco` for the same 10 s (controller, reference,
 // logging; no file output), BM_MujocoCircleRunCascadeTraction the same with the cascade
-// tracker and its traction control. "sim_s" counts simulated seconds: as a rate, the real-time factor.
+// tracker and its traction control; BM_ReplayCircleRun is mj_step alone replaying that run's
+// own controls (run_replay.hpp: the run's states, so its solver work; the rest is cached in
+// the closed loop after its first run, so not replayed). "sim_s" counts simulated seconds:
+// as a rate, the real-time factor.
 
 #include <benchmark/benchmark.h>
 
+#include "run_replay.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/scenario_io.hpp"
 #include "skidpad/mujoco/mujoco_plant.hpp"
@@ -74,10 +78,14 @@ void BM_BareMjStep(benchmark::State& state) {
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+Scenario circle(const char* type) {
+  return load_scenario(std::string(SKIDPAD_SOURCE_DIR) + "/scenarios/paper-circle.toml",
+                       {"simulation.plant=\"mujoco\"", "simulation.duration=10", type});
+}
+
 // The closed loop with the law given as "controller.type=..." (twisting: the paper's).
 void circle_run(benchmark::State& state, const char* type) {
-  const Scenario s = load_scenario(std::string(SKIDPAD_SOURCE_DIR) + "/scenarios/paper-circle.toml",
-                                   {"simulation.plant=\"mujoco\"", "simulation.duration=10", type});
+  const Scenario s = circle(type);
   for (auto _ : state) {
     RunResult r = simulate(s);
     benchmark::DoNotOptimize(r.log.rows());
@@ -91,10 +99,21 @@ void BM_MujocoCircleRunCascadeTraction(benchmark::State& state) {
   circle_run(state, "controller.type=\"cascade\"");
 }
 
+void BM_ReplayCircleRun(benchmark::State& state) {
+  const bench::RunReplay replay(circle("controller.type=\"twisting\""));
+  DataPtr d = make_data(replay.model());
+  for (auto _ : state) {
+    replay.replay(d.get(), false);
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 BENCHMARK(BM_MujocoCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_MujocoCircleRunCascadeTraction)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_PlantAdvance)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
+BENCHMARK(BM_ReplayCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 
 }  // namespace
 }  // namespace skidpad

@@ -47,10 +47,11 @@ class RunReplay {
   const mjModel* model() const { return m_.get(); }
   long steps() const { return rest_steps_ + static_cast<long>(ctrl_.size()) / m_->nu; }
 
-  // The rest and the run, stepped in `d` (data of model()).
-  void replay(mjData* d) const {
+  // The rest (unless `rest` is false: a plant restored from the rest cache) and the run,
+  // stepped in `d` (data of model()).
+  void replay(mjData* d, bool rest = true) const {
     mj_copyData(d, m_.get(), rest_.get());
-    for (long k = 0; k < rest_steps_; ++k) mj_step(m_.get(), d);
+    for (long k = 0; rest && k < rest_steps_; ++k) mj_step(m_.get(), d);
     mj_copyData(d, m_.get(), start_.get());
     for (auto u = ctrl_.begin(); u != ctrl_.end(); u += m_->nu) {
       std::copy(u, u + m_->nu, d->ctrl);
