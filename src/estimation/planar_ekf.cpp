@@ -46,16 +46,20 @@ SkidStep skid_step(const EkfModel& m, double v_x, double v_y, double omega, doub
 
 double theta_mid(const EkfState& x, double omega, double dt) { return x[TH] + 0.5 * omega * dt; }
 
-// An entry of G = F - I, F = d ekf_transition / dx: F is the identity plus these 15.
-struct JacobianEntry {
+// Where G = F - I, F = d ekf_transition / dx, is nonzero: F is the identity plus these 15
+// entries (row, col), in the order of LinearisedStep::G's values. A compile-time pattern: the
+// loops over it below unroll to straight-line code.
+struct Entry {
   int row, col;
-  double value;
 };
+constexpr std::array<Entry, 15> g_pattern{{{PX, TH}, {PY, TH}, {PX, VX}, {PY, VX}, {PX, VY},
+                                           {PY, VY}, {PX, BG}, {PY, BG}, {TH, BG}, {VX, VX},
+                                           {VX, VY}, {VX, BG}, {VY, VX}, {VY, BG}, {VY, BA}}};
 
 // The transition and its Jacobian, computed together (they share the skid step).
 struct LinearisedStep {
   EkfState next;
-  std::array<JacobianEntry, 15> G;
+  std::array<double, g_pattern.size()> G;  // G's entries at g_pattern
 };
 
 LinearisedStep linearised_step(const EkfModel& model, const EkfState& x, const ImuInput& u,
@@ -74,11 +78,9 @@ LinearisedStep linearised_step(const EkfModel& model, const EkfState& x, const I
   s.next[VY] = x[VY] + dt * (u.accel_y - x[BA] - omega * x[VX]);
   const Eigen::Vector2d d_th = dt * (c * el - x[VY] * et);           // dp+/d theta_m
   const Eigen::Vector2d d_bg = dt * model.d * et - 0.5 * dt * d_th;  // omega = gyro - b_g
-  s.G = {{{PX, TH, d_th.x()},   {PY, TH, d_th.y()},    {PX, VX, dt * et.x()},
-          {PY, VX, dt * et.y()}, {PX, VY, dt * el.x()}, {PY, VY, dt * el.y()},
-          {PX, BG, d_bg.x()},   {PY, BG, d_bg.y()},    {TH, BG, -dt},
-          {VX, VX, skid.d_vx - 1.0}, {VX, VY, skid.d_vy}, {VX, BG, -skid.d_omega},
-          {VY, VX, -dt * omega}, {VY, BG, dt * x[VX]},  {VY, BA, -dt}}};
+  s.G = {d_th.x(),        d_th.y(),      dt * et.x(),         dt * et.y(), dt * el.x(),
+         dt * el.y(),      d_bg.x(),      d_bg.y(),            -dt,         skid.d_vx - 1.0,
+         skid.d_vy,        -skid.d_omega, -dt * omega,         dt * x[VX],  -dt};
   return s;
 }
 
@@ -91,7 +93,8 @@ EkfState ekf_transition(const EkfModel& model, const EkfState& x, const ImuInput
 EkfCov ekf_transition_jacobian(const EkfModel& model, const EkfState& x, const ImuInput& u,
                                double dt) {
   EkfCov F = EkfCov::Identity();
-  for (const JacobianEntry& g : linearised_step(model, x, u, dt).G) F(g.row, g.col) += g.value;
+  const LinearisedStep s = linearised_step(model, x, u, dt);
+  for (std::size_t e = 0; e < g_pattern.size(); ++e) F(g_pattern[e].row, g_pattern[e].col) += s.G[e];
   return F;
 }
 
@@ -120,45 +123,56 @@ void PlanarEkf::predict(const ImuInput& u, double dt) {
   x_ = s.next;
   // P+ = F P F' with F = I + G: FP = P + G P by rows, then P+ = FP + FP G' by columns
   // (240 multiply-adds; two dense 8 x 8 products take 1024).
-  EkfCov FP = P_;
-  for (const JacobianEntry& g : s.G) FP.row(g.row) += g.value * P_.row(g.col);
+  EkfCov FP;
+  for (int j = 0; j < ekf_dim; ++j) {
+    FP.col(j) = P_.col(j);
+    for (std::size_t e = 0; e < g_pattern.size(); ++e)
+      FP(g_pattern[e].row, j) += s.G[e] * P_(g_pattern[e].col, j);
+  }
   P_ = FP;
-  for (const JacobianEntry& g : s.G) P_.col(g.row) += g.value * FP.col(g.col);
+  for (std::size_t e = 0; e < g_pattern.size(); ++e)
+    P_.col(g_pattern[e].row) += s.G[e] * FP.col(g_pattern[e].col);
   const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, q_.v_x, q_.v_y, q_.b_g, q_.b_a, q_.k_e};
   for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * dt;
 }
 
-template <int M>
-bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu,
-                       const Eigen::Matrix<double, M, ekf_dim>& H,
+template <int M, std::size_t N>
+bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N>& H,
                        const Eigen::Matrix<double, M, M>& R) {
   using MatMM = Eigen::Matrix<double, M, M>;
-  const Eigen::Matrix<double, ekf_dim, M> PHt = P_ * H.transpose();
-  const MatMM S = H * PHt + R;
+  using Mat8M = Eigen::Matrix<double, ekf_dim, M>;
+  // X H' for an 8 x 8 X from H's nonzero columns (each row of H has two or fewer, so these
+  // are the sums of the dense product, 16 multiply-adds instead of 64 per row).
+  const auto times_Ht = [&H](const EkfCov& X) {
+    Mat8M XHt = Mat8M::Zero();
+    for (const SparseEntry& h : H) XHt.col(h.row) += h.value * X.col(h.col);
+    return XHt;
+  };
+  const Mat8M PHt = times_Ht(P_);
+  MatMM HPHt = MatMM::Zero();
+  for (const SparseEntry& h : H) HPHt.row(h.row) += h.value * PHt.row(h.col);
+  const MatMM S = HPHt + R;
   const Eigen::LLT<MatMM> llt(S);
   if (llt.info() != Eigen::Success) return false;
   const double d2 = nu.dot(llt.solve(nu));  // squared Mahalanobis distance
   if (!(d2 <= gate_chi2_[M - 1])) return false;
   // S is M x M (M <= 3) and positive definite: its closed-form inverse is cheaper than a
   // triangular solve with 8 right-hand sides.
-  const Eigen::Matrix<double, ekf_dim, M> K = PHt * MatMM(S.inverse());
+  const Mat8M K = PHt * MatMM(S.inverse());
   x_ += K * nu;
   // Joseph form (I - K H) P (I - K H)' + K R K' (symmetric, PSD for any K), with the
   // products grouped through the 8 x M factors: A = (I - K H) P = P - K (P H')' as P is
   // symmetric, then A (I - K H)' = A - (A H') K'.
   const EkfCov A = P_ - K * PHt.transpose();
-  P_ = A - (A * H.transpose()) * K.transpose() + K * R * K.transpose();
+  const Mat8M AHt = times_Ht(A);
+  P_ = A - AHt * K.transpose() + K * R * K.transpose();
   return true;
 }
 
 bool PlanarEkf::update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
                                 const ImuInput& u) {
   const double scale = 1.0 + x_[KE], omega = u.gyro_z - x_[BG];
-  Eigen::Matrix<double, 2, ekf_dim> H = Eigen::Matrix<double, 2, ekf_dim>::Zero();
-  H(0, VY) = scale;
-  H(0, KE) = x_[VY];
-  H(1, BG) = -scale;
-  H(1, KE) = omega;
+  const SparseRows<4> H{{{0, VY, scale}, {0, KE, x_[VY]}, {1, BG, -scale}, {1, KE, omega}}};
   const Eigen::Vector2d nu(z[0] - scale * x_[VY], z[1] - scale * omega);
   return update<2>(nu, H, R);
 }
@@ -166,13 +180,12 @@ bool PlanarEkf::update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d&
 bool PlanarEkf::update_fix(const Eigen::Vector2d& p, double sigma, double heading,
                            double heading_sigma) {
   const Eigen::Vector2d nu_p = p - fix_position(model_, x_);
-  const Eigen::Matrix<double, 2, ekf_dim> Hp = fix_position_jacobian(model_, x_);
+  const Eigen::Vector2d h_th = fix_position_jacobian(model_, x_).col(TH);  // the rest is [I 0]
+  const SparseRows<4> Hp{{{0, PX, 1.0}, {0, TH, h_th.x()}, {1, PY, 1.0}, {1, TH, h_th.y()}}};
   if (!(heading_sigma > 0.0))
     return update<2>(nu_p, Hp, Eigen::Matrix2d::Identity() * sigma * sigma);
   Eigen::Vector3d nu(nu_p.x(), nu_p.y(), wrap_angle(heading - x_[TH]));
-  Eigen::Matrix<double, 3, ekf_dim> H = Eigen::Matrix<double, 3, ekf_dim>::Zero();
-  H.topRows<2>() = Hp;
-  H(2, TH) = 1.0;
+  const SparseRows<5> H{{Hp[0], Hp[1], Hp[2], Hp[3], {2, TH, 1.0}}};
   const Eigen::Vector3d r(sigma * sigma, sigma * sigma, heading_sigma * heading_sigma);
   return update<3>(nu, H, Eigen::Matrix3d(r.asDiagonal()));
 }

@@ -22,6 +22,8 @@
 // at a fixed offset from M in the body frame, optionally with the heading.
 
 #include <Eigen/Core>
+#include <array>
+#include <cstddef>
 
 #include "skidpad/estimation/estimator_config.hpp"
 
@@ -84,9 +86,16 @@ class PlanarEkf {
   const EkfModel& model() const { return model_; }
 
  private:
+  // A measurement Jacobian by its nonzero entries (row, col, value), at most two a row.
+  struct SparseEntry {
+    int row, col;
+    double value;
+  };
+  template <std::size_t N>
+  using SparseRows = std::array<SparseEntry, N>;
   // The generic update with gating; innovation nu = z - h(x), Jacobian H.
-  template <int M>
-  bool update(const Eigen::Matrix<double, M, 1>& nu, const Eigen::Matrix<double, M, ekf_dim>& H,
+  template <int M, std::size_t N>
+  bool update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N>& H,
               const Eigen::Matrix<double, M, M>& R);
 
   const EkfModel model_;
