@@ -130,6 +130,7 @@ void PlanarEkf::predict(const ImuInput& u, double dt) {
       FP(g_pattern[e].row, j) += s.G[e] * P_(g_pattern[e].col, j);
   }
   P_ = FP;
+#pragma GCC unroll 15
   for (std::size_t e = 0; e < g_pattern.size(); ++e)
     P_.col(g_pattern[e].row) += s.G[e] * FP.col(g_pattern[e].col);
   const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, q_.v_x, q_.v_y, q_.b_g, q_.b_a, q_.k_e};
