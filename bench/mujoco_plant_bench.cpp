@@ -3,6 +3,8 @@
 // of the two is what the plant adds to the physics: sensors, torque mapping, friction map,
 // estimator, contact forces. BM_PlantAdvance/1 and /2 run the lab and field sensors with the
 // EKF: their excess over BM_PlantAdvance/0 (the oracle) is the cost of sensors and EKF.
+// BM_ReplayPlantAdvance is mj_step alone replaying the oracle plant's own controls
+// (run_replay.hpp: its states, so its solver work).
 // BM_MujocoCircleRun is the whole closed loop of `skidpad run
 // scenarios/paper-circle.toml --plant mujoco` for the same 10 s (controller, reference,
 // logging; no file output), BM_MujocoCircleRunCascadeTraction the same with the cascade
@@ -62,6 +64,20 @@ void BM_PlantAdvance(benchmark::State& state) {
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+void BM_ReplayPlantAdvance(benchmark::State& state) {
+  const Command hold{CommandLevel::jerk, {0.0, 0.0}};
+  MujocoPlant plant(config(), RobotParams{}, start(), te);
+  const bench::RunReplay replay(plant, [&] {
+    for (int k = 0; k < samples; ++k) plant.advance(hold, te);
+  });
+  DataPtr d = make_data(replay.model());
+  for (auto _ : state) {
+    replay.replay(d.get(), false);
+    benchmark::DoNotOptimize(d->qpos[0]);
+  }
+  state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_BareMjStep(benchmark::State& state) {
   const MujocoPlant plant(config(), RobotParams{}, start(), te);
   ModelPtr m(mj_copyModel(nullptr, plant.model()));
@@ -112,6 +128,7 @@ void BM_ReplayCircleRun(benchmark::State& state) {
 BENCHMARK(BM_MujocoCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_MujocoCircleRunCascadeTraction)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_PlantAdvance)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
+BENCHMARK(BM_ReplayPlantAdvance)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_ReplayCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 

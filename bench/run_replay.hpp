@@ -8,6 +8,7 @@
 // robot standing still at its start pose for as long.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -23,25 +24,17 @@ class RunReplay {
   explicit RunReplay(const Scenario& s) {
     RunHooks hooks;
     hooks.on_start = [this](Plant& plant, ReferenceStream) {
-      auto& mujoco = dynamic_cast<MujocoPlant&>(plant);
-      m_.reset(mj_copyModel(nullptr, mujoco.model()));
-      start_ = make_data(m_.get());
-      mj_copyData(start_.get(), m_.get(), mujoco.data());
-      mujoco.set_step_observer([this](const mjModel* m, const mjData* d) {
-        ctrl_.insert(ctrl_.end(), d->ctrl, d->ctrl + m->nu);
-        end_.assign(d->qpos, d->qpos + m->nq);
-      });
+      record(dynamic_cast<MujocoPlant&>(plant));
     };
     simulate(s, hooks);
-    rest_ = make_data(m_.get());
-    mj_copyData(rest_.get(), m_.get(), start_.get());
-    mju_zero(rest_->qvel, m_->nv);
-    rest_steps_ = std::lround(0.5 / m_->opt.timestep);
-    DataPtr d = make_data(m_.get());
-    replay(d.get());
-    for (int i = 0; i < m_->nq; ++i)
-      if (std::abs(d->qpos[i] - end_[static_cast<std::size_t>(i)]) > 1e-9)
-        throw std::runtime_error("run replay: the replayed trajectory leaves the run's");
+    check();
+  }
+
+  // Records `plant` from its state now while `run` advances it. Throws as above.
+  RunReplay(MujocoPlant& plant, const std::function<void()>& run) {
+    record(plant);
+    run();
+    check();
   }
 
   const mjModel* model() const { return m_.get(); }
@@ -60,6 +53,28 @@ class RunReplay {
   }
 
  private:
+  void record(MujocoPlant& plant) {
+    m_.reset(mj_copyModel(nullptr, plant.model()));
+    start_ = make_data(m_.get());
+    mj_copyData(start_.get(), m_.get(), plant.data());
+    plant.set_step_observer([this](const mjModel* m, const mjData* d) {
+      ctrl_.insert(ctrl_.end(), d->ctrl, d->ctrl + m->nu);
+      end_.assign(d->qpos, d->qpos + m->nq);
+    });
+  }
+
+  void check() {
+    rest_ = make_data(m_.get());
+    mj_copyData(rest_.get(), m_.get(), start_.get());
+    mju_zero(rest_->qvel, m_->nv);
+    rest_steps_ = std::lround(0.5 / m_->opt.timestep);
+    DataPtr d = make_data(m_.get());
+    replay(d.get());
+    for (int i = 0; i < m_->nq; ++i)
+      if (std::abs(d->qpos[i] - end_[static_cast<std::size_t>(i)]) > 1e-9)
+        throw std::runtime_error("run replay: the replayed trajectory leaves the run's");
+  }
+
   ModelPtr m_;
   DataPtr start_, rest_;
   std::vector<mjtNum> ctrl_;  // per step, nu controls
