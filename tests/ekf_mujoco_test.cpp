@@ -108,7 +108,7 @@ TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
 // heading error, the same at 1.05 mu* as at 0.8 (physics; README). Near mu* therefore means
 // just below it: at 0.31 (0.95 mu*) the tyres saturate and the robot slides, a slip encoders
 // and a gyro cannot see, and the dead-reckoned estimate drifts metres (measured: largest drift
-// 2.4 m against 0.087 m at 0.8). Asserted: several times larger (5x); the runs lose the path
+// 3.1 m against 0.087 m at 0.8). Asserted: several times larger (5x); the runs lose the path
 // (below mu* no controller holds it; at 0.8 the drift leaves the 5 cm ball), so their status
 // is not asserted. Then fixes lost for 10 s at 1.05 mu* (0.34): once they are back, the
 // estimation error returns within 3 sigma. (Below mu* it does not: the robot loses the path

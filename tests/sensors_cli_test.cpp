@@ -1,5 +1,8 @@
 // [sensors], [estimator], [nominal] through the real binary: bad input is one line naming
 // the key, exit 2, nothing written; an EKF run logs its estimate and metrics.
+#include <map>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -46,21 +49,29 @@ TEST_F(SensorsCli, EkfRunLogsEstimateAndMetrics) {
     EXPECT_NE(metrics.find(k), std::string::npos) << k;
 }
 
-// The friction study with real sensors: mu* of twisting on the tight circle with the field
-// sensors and the EKF within 5% of the oracle's (a sweep varies sensors.* keys like any other).
+// The friction study with real sensors: mu* of twisting and of cascade (traction on) on the
+// tight circle with the field sensors and the EKF within 5% of the oracle's (a sweep varies
+// sensors.* keys like any other). Measured: twisting +1.0%, cascade +0% (seeds 1-8: <= +1%;
+// +7.6% for seed 1 before the traction band had the encoders' resolution as its floor).
 TEST_F(SensorsCli, CriticalFrictionWithFieldSensorsIsTheOraclesWithinFivePercent) {
   auto mu_star = [&](const std::string& sets, const char* out) {
     const Outcome o = run("sweep " + scenario_path("tight-circle") +
-                          " --mu 0.25:0.45:5 --controller twisting --set simulation.duration=12 " +
-                          sets + " --jobs 2 --out " + out);
+                          " --mu 0.25:0.45:5 --controller twisting,cascade"
+                          " --set simulation.duration=12 " + sets + " --jobs 2 --out " + out);
     EXPECT_EQ(o.status, 0) << o.err;
     const nlohmann::json r = nlohmann::json::parse(slurp(dir_ / out / "results.json"));
-    return r["critical"][0]["mu_star"].get<double>();
+    std::map<std::string, double> by_law;
+    for (const nlohmann::json& c : r["critical"])
+      by_law[c["controller"].get<std::string>()] = c["mu_star"].get<double>();
+    return by_law;
   };
-  const double oracle = mu_star("", "oracle"), field = mu_star("--set sensors.profile=field", "field");
-  std::printf("[          ] tight circle, twisting: mu* oracle %.4g, field %.4g (%+.1f%%)\n", oracle,
-              field, 100.0 * (field / oracle - 1.0));
-  EXPECT_NEAR(field, oracle, 0.05 * oracle);
+  const auto oracle = mu_star("", "oracle"), field = mu_star("--set sensors.profile=field", "field");
+  for (const char* law : {"twisting", "cascade"}) {
+    ASSERT_EQ(oracle.count(law) + field.count(law), 2u) << law;
+    std::printf("[          ] tight circle, %s: mu* oracle %.4g, field %.4g (%+.1f%%)\n", law,
+                oracle.at(law), field.at(law), 100.0 * (field.at(law) / oracle.at(law) - 1.0));
+    EXPECT_NEAR(field.at(law), oracle.at(law), 0.05 * oracle.at(law)) << law;
+  }
 }
 
 }  // namespace

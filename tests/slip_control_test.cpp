@@ -2,7 +2,8 @@
 // F = clamp(k_t sigma, -mu N, mu N), k_t = 400 N s/m (grip until the friction limit, then
 // sliding), the wheel's share of mass m_w driven by F. Properties: a command within the grip passes
 // untouched; a command that would spin the wheel is cut so the slip ratio stays within
-// slip_max (traction) and likewise when braking (anti-lock); the gains are checked.
+// slip_max (traction) and likewise when braking (anti-lock); the band is no narrower than the
+// speed measurement resolves; the gains are checked.
 
 #include "skidpad/control/slip_control.hpp"
 
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -73,6 +75,33 @@ TEST(SlipControl, BrakingIsHeldWithinTheBound) {
               lock.peak_ratio, held.peak_ratio);
   EXPECT_GT(lock.peak_ratio, 0.5);
   EXPECT_LE(held.peak_ratio, SlipControlGains{}.slip_max * 1.05);
+}
+
+// The band is never narrower than what the speed measurement resolves: at 0.05 m/s (band
+// 2 cm/s from v_min) a seen slip rippling 2.6 cm/s at 10 Hz, as encoder quantisation reads at
+// low speed, trims a gripping command; with the floor of 4096-count encoders behind a 60 rad/s
+// observer (0.092 rad/s, 3.2 cm/s at the rim) it passes. Without the floor the band is as before.
+TEST(SlipControl, TheBandIsNoNarrowerThanTheMeasurementResolves) {
+  const SlipControlGains g;
+  const double omega_res = 0.092, floor = r * omega_res;  // [rad/s], [m/s]
+  EXPECT_EQ(g.band(0.05), g.slip_max * g.v_min);
+  EXPECT_EQ(g.band(-1.5), g.slip_max * 1.5);
+  EXPECT_EQ(g.band(0.05, floor), floor);
+  EXPECT_EQ(g.band(1.5, floor), g.slip_max * 1.5);
+  auto untouched = [&](double res) {
+    SlipController slip(g, r, I_w, res);
+    const double v = 0.05, tau = 1.0;  // [m/s], [N m]
+    bool passed = true;
+    for (int k = 0; k < 1000; ++k) {
+      const double sigma = 0.026 * std::sin(2.0 * std::numbers::pi * 10.0 * dt * k);  // [m/s]
+      const Eigen::Vector2d out = slip.limit({tau, tau}, {sigma, sigma}, {v, v}, dt);
+      slip.record(out, {sigma, sigma});
+      passed = passed && out.x() == tau;
+    }
+    return passed;
+  };
+  EXPECT_FALSE(untouched(0.0));
+  EXPECT_TRUE(untouched(omega_res));
 }
 
 TEST(SlipControl, ValidateNamesTheKey) {

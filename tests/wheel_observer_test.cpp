@@ -1,11 +1,14 @@
 // The wheel-speed observer on a simulated wheel with a quantised encoder: convergence from a
 // wrong start at the designed rate, no steady error under an unknown constant ground torque,
-// speed errors far below the count-difference quantum, immediate response to torque.
+// speed errors far below the count-difference quantum, immediate response to torque, and at
+// low speed an error up to (within) its speed_resolution.
 #include "skidpad/estimation/wheel_observer.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace skidpad {
@@ -62,6 +65,32 @@ TEST(WheelObserver, ATorqueStepShowsInTheSpeedAtOnce) {
   o.predict(10.0, dt);
   o.correct(w.counts());
   EXPECT_NEAR(o.speed() - before, 10.0 / p.I_w * dt, 0.1 * 10.0 / p.I_w * dt);
+}
+
+// Below a count per time constant the counts are a staircase that the observer follows: its
+// speed error reaches a good part of speed_resolution (step x bandwidth, the floor of the
+// slip band the traction control keeps on encoders, slip_control.hpp) and stays within it.
+// Measured: 0.047 and 0.033 rad/s (0.51 and 0.36 of it).
+TEST(WheelObserver, AtLowSpeedTheErrorReachesButStaysWithinTheResolution) {
+  const WheelObserverParams p = params(60.0);
+  const double resolution = speed_resolution(step, p.bandwidth);  // 0.092 rad/s
+  for (const double speed : {0.02, 0.05}) {  // a count every 77 ms, 31 ms [rad/s]
+    Wheel w;
+    w.omega = speed;
+    WheelObserver o(p, w.counts(), speed);
+    const double tau = p.damping * speed;  // holds the speed, known to the observer [N m]
+    double worst = 0.0;
+    for (int k = 1; k <= 3000; ++k) {
+      w.advance(p, tau, 0.0);
+      o.predict(tau, dt);
+      o.correct(w.counts());
+      if (k > 500) worst = std::max(worst, std::abs(o.speed() - w.omega));
+    }
+    std::printf("speed %.3g rad/s: worst speed error %.3g rad/s, resolution %.3g\n", speed, worst,
+                resolution);
+    EXPECT_GT(worst, 0.2 * resolution) << speed;
+    EXPECT_LT(worst, resolution) << speed;
+  }
 }
 
 TEST(WheelObserver, HigherBandwidthConvergesFaster) {

@@ -31,15 +31,20 @@ void SlipControlGains::validate(std::string_view key, double dt) const {
   }
 }
 
-SlipController::SlipController(const SlipControlGains& gains, double r, double I_w)
-    : gains_(gains), r_(r), I_w_(I_w) {}
+double SlipControlGains::band(double v_g, double resolved) const {
+  return std::max(slip_max * std::max(std::abs(v_g), v_min), resolved);
+}
+
+SlipController::SlipController(const SlipControlGains& gains, double r, double I_w,
+                               double omega_res)
+    : gains_(gains), r_(r), I_w_(I_w), resolved_(r * omega_res) {}
 
 Eigen::Vector2d SlipController::limit(const Eigen::Vector2d& tau, const Eigen::Vector2d& sigma,
                                       const Eigen::Vector2d& v_g, double dt) const {
   if (!started_) return tau;  // no slip rate yet
   Eigen::Vector2d out;
   for (int i = 0; i < 2; ++i) {
-    const double band = gains_.slip_max * std::max(std::abs(v_g[i]), gains_.v_min);  // [m/s]
+    const double band = gains_.band(v_g[i], resolved_);  // [m/s]
     const double rate = (sigma[i] - sigma_prev_[i]) / dt;  // measured dsigma/dt [m/s^2]
     auto torque = [&](double s) {  // tau_s of the header [N m]
       return tau_prev_[i] - I_w_ / r_ * (rate + gains_.k * std::clamp(s / gains_.phi, -1.0, 1.0));

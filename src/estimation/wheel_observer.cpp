@@ -4,6 +4,8 @@
 
 namespace skidpad {
 
+double speed_resolution(double step, double bandwidth) { return step * bandwidth; }
+
 WheelObserver::WheelObserver(const WheelObserverParams& params, long long counts0, double omega0)
     : p_(params),
       theta_((static_cast<double>(counts0) + 0.5) * params.step),

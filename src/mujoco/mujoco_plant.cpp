@@ -30,19 +30,20 @@ Eigen::Quaterniond quat(const mjtNum* q) { return {q[0], q[1], q[2], q[3]}; }
 Eigen::Vector3d vec(const mjtNum* v) { return {v[0], v[1], v[2]}; }
 
 // The torques the wheel observers (sensor_suite.hpp) take as input [N m], given the applied
-// ones, the estimate s and the observers' speeds omega [rad/s]. A gripping wheel follows the
-// body: the torque that gives it the wheel acceleration the applied torques give the body. A
-// slipping one (seen slip beyond half the traction band) spins freely under tau.
+// ones, the estimate s and the observers' speeds omega [rad/s], which resolve omega_res
+// [rad/s]. A gripping wheel follows the body: the torque that gives it the wheel acceleration
+// the applied torques give the body. A slipping one (seen slip beyond half the traction band)
+// spins freely under tau.
 Eigen::Vector2d observer_torques(const DriveParams& p, const SlipControlGains& g,
                                  const Eigen::Vector2d& tau, const DriveState& s,
-                                 const Eigen::Vector2d& omega) {
+                                 const Eigen::Vector2d& omega, double omega_res) {
   const Eigen::Vector2d a = body_accelerations(p, s, omega, tau);
   const Eigen::Vector2d grip =
       p.I_w * rolling_wheel_speeds(p, {0.0, a.x(), a.y()}) + p.damping * omega;
   const Eigen::Vector2d v_g = p.r * rolling_wheel_speeds(p, s);  // [m/s]
   Eigen::Vector2d out;
   for (int i = 0; i < 2; ++i) {
-    const double band = g.slip_max * std::max(std::abs(v_g[i]), g.v_min);  // [m/s]
+    const double band = g.band(v_g[i], p.r * omega_res);  // [m/s]
     out[i] = std::abs(p.r * omega[i] - v_g[i]) > 0.5 * band ? tau[i] : grip[i];
   }
   return out;
@@ -70,6 +71,9 @@ Estimator MujocoPlant::start(const RobotParams& robot, const BodyState& initial,
   estimator.validate(sensors);
   nominal.validate();
   el_ = RobotElements::find(m_.get(), file_);
+  if (estimator.resolved(sensors) == EstimatorType::ekf)  // before configure() uses it
+    wheel_resolution_ = speed_resolution(EncoderModel{sensors.encoder_cpr}.step(),
+                                         estimator.wheel_bandwidth);
   WarningCapture warnings;
   try {
     configure(robot);
@@ -127,7 +131,7 @@ void MujocoPlant::configure(const RobotParams& robot) {
   rescale_mass(m, d_.get(), el_, robot.m, file_);
   set_up_contacts(m, el_, config_);
   drive_ = extract_drive(m, d_.get(), el_, l_);
-  if (config_.traction.value_or(false)) slip_.emplace(config_.traction_gains, drive_.r, drive_.I_w);
+  if (config_.traction.value_or(false)) slip_.emplace(config_.traction_gains, drive_.r, drive_.I_w, wheel_resolution_);
 }
 
 void MujocoPlant::place(const BodyState& initial) {
@@ -408,7 +412,8 @@ void MujocoPlant::advance(const Command& command, double duration) {
         const BodyState b = ekf_->current();
         suite_->on_step(d, steps_, time(),
                         observer_torques(drive_, config_.traction_gains, tau,
-                                         {b.v_x, b.v_y, b.v_theta}, suite_->wheel_speeds()),
+                                         {b.v_x, b.v_y, b.v_theta}, suite_->wheel_speeds(),
+                                         wheel_resolution_),
                         *ekf_);
       }
       if (observer_) observer_(m, d);

@@ -31,14 +31,18 @@ struct SlipControlGains {
   double phi = 0.05;      // boundary layer on s [m/s]
   double v_min = 0.2;     // speed floor of the band [m/s]
 
+  // The band b [m/s] at ground speed v_g [m/s], no narrower than `resolved` [m/s].
+  double band(double v_g, double resolved = 0.0) const;
+
   // Throws std::invalid_argument("<key>.<field>: ..."); dt the physics step [s].
   void validate(std::string_view key, double dt) const;
 };
 
 class SlipController {
  public:
-  // r wheel radius [m], I_w spin inertia of one wheel [kg m^2].
-  SlipController(const SlipControlGains& gains, double r, double I_w);
+  // r wheel radius [m], I_w spin inertia of one wheel [kg m^2], omega_res the finest wheel
+  // speed the measured omega resolves [rad/s].
+  SlipController(const SlipControlGains& gains, double r, double I_w, double omega_res = 0.0);
 
   // The torques (left, right) [N m] to apply instead of `tau` given each wheel's slip
   // velocity `sigma` and ground speed `v_g` [m/s] now, dt [s] after the previous call.
@@ -50,6 +54,7 @@ class SlipController {
  private:
   SlipControlGains gains_;
   double r_, I_w_;  // [m], [kg m^2]
+  double resolved_;  // r omega_res [m/s]
   Eigen::Vector2d tau_prev_ = Eigen::Vector2d::Zero();    // [N m]
   Eigen::Vector2d sigma_prev_ = Eigen::Vector2d::Zero();  // [m/s]
   bool started_ = false;

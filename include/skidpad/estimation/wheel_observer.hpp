@@ -27,6 +27,14 @@ struct WheelObserverParams {
   double step = 0.0;       // one count [rad]
 };
 
+// The finest wheel speed the observer resolves [rad/s]: one count `step` [rad] over its time
+// constant 1 / `bandwidth` [rad/s] (4096 counts, 60 rad/s: 0.092 rad/s, 3.2 cm/s at a 0.35 m
+// rim). Below about a count per time constant the counts come as a staircase and the observer
+// follows each step: its speed error reaches half of this (tests/wheel_observer_test.cpp), the
+// slip the torque map sees (with the EKF's ground speed) all of it (3.3 cm/s on the tight
+// circle's ramp, field).
+double speed_resolution(double step, double bandwidth);
+
 class WheelObserver {
  public:
   // Starts at the middle of count `counts0`, turning at omega0 [rad/s], no disturbance.

@@ -136,6 +136,9 @@ class MujocoPlant final : public Plant {
   int fatal_warning_count_ = 0;  // of MuJoCo's warnings that end a run, so far
   double theta_truth_ = 0.0;  // last true heading, to unwrap the next [rad]
   std::optional<SlipController> slip_;  // [mujoco.traction], when on
+  // The finest wheel speed the torque map's omega resolves [rad/s]: 0 with the oracle's
+  // sensors, the observers' speed_resolution (wheel_observer.hpp) on encoders.
+  double wheel_resolution_ = 0.0;
   // With the EKF (set up by start(), so declared before estimator_): the real sensors.
   std::optional<SensorSuite> suite_;
   std::optional<EkfEstimator> ekf_;
