@@ -43,7 +43,9 @@ TEST(WheelObserver, ConvergesAtTheDesignedRateWithoutSteadyErrorUnderAnUnknownLo
     o.correct(w.counts());
     // Triple error pole at exp(-60 dt): after 12 / bandwidth the start error is down to
     // (1 + 12 + 12^2 / 2) e^-12 = 5e-4 of itself, plus the load's transient.
-    if (k == 200) EXPECT_LT(std::abs(o.speed() - w.omega), 0.05) << "after 12 / bandwidth";
+    if (k == 200) {
+      EXPECT_LT(std::abs(o.speed() - w.omega), 0.05) << "after 12 / bandwidth";
+    }
     if (k > 1000) worst_late = std::max(worst_late, std::abs(o.speed() - w.omega));
   }
   // The count-difference speed over 1 ms moves in steps of 1.53 rad/s; measured 0.036 rad/s.
