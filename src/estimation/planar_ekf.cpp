@@ -161,12 +161,12 @@ bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N
   // triangular solve with 8 right-hand sides.
   const Mat8M K = PHt * MatMM(S.inverse());
   x_ += K * nu;
-  // Joseph form (I - K H) P (I - K H)' + K R K' (symmetric, PSD for any K), with the
-  // products grouped through the 8 x M factors: A = (I - K H) P = P - K (P H')' as P is
-  // symmetric, then A (I - K H)' = A - (A H') K'.
+  // Joseph form (I - K H) P (I - K H)' + K R K' (symmetric, PSD for any K), grouped through
+  // the 8 x M factors: A = (I - K H) P = P - K (P H')' as P is symmetric, then
+  // A (I - K H)' + K R K' = A - (A H' - K R) K'. A H' - K R is P H' - K S, zero for the exact
+  // gain, but only computed from A does P stay positive definite (lab's 1 mm fixes).
   const EkfCov A = P_ - K * PHt.transpose();
-  const Mat8M AHt = times_Ht(A);
-  P_ = A - AHt * K.transpose() + K * R * K.transpose();
+  P_ = A - (times_Ht(A) - K * R) * K.transpose();
   return true;
 }
 
