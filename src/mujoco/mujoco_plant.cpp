@@ -507,7 +507,9 @@ void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>&
   err << e.p_WM.x() - truth.p_WM.x(), e.p_WM.y() - truth.p_WM.y(),
       wrap_angle(e.theta - truth.theta), e.v_x - truth.v_x, e.v_y - truth.v_y;
   const Eigen::Matrix<double, 5, 5> P5 = P.topLeftCorner<5, 5>();
-  const double nees = err.dot(P5.ldlt().solve(err));
+  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> llt(P5);  // LDLT only if P5 lost definiteness
+  const double nees =
+      err.dot(llt.info() == Eigen::Success ? llt.solve(err).eval() : P5.ldlt().solve(err).eval());
   const FusionCounters& n = ekf_->counters();
   const BodyState now = ekf_->current();  // what the torque map's next step sees
   const Eigen::Vector2d slip_seen =  // rim minus ground speed [m/s]
