@@ -3,8 +3,9 @@
 // of the two is what the plant adds to the physics: sensors, torque mapping, friction map,
 // estimator, contact forces. BM_PlantAdvance/1 and /2 run the lab and field sensors with the
 // EKF: their excess over BM_PlantAdvance/0 (the oracle) is the cost of sensors and EKF.
-// BM_ReplayPlantAdvance is mj_step alone replaying the oracle plant's own controls
-// (run_replay.hpp: its states, so its solver work).
+// BM_ReplayPlantAdvance is mj_step alone replaying the oracle plant's own controls and
+// friction map (run_replay.hpp: its states, so its solver work; the lab and field plants'
+// states differ from them by what their estimates get wrong).
 // BM_MujocoCircleRun is the whole closed loop of `skidpad run
 // scenarios/paper-circle.toml --plant mujoco` for the same 10 s (controller, reference,
 // logging; no file output), BM_MujocoCircleRunCascadeTraction the same with the cascade
@@ -67,7 +68,7 @@ void BM_PlantAdvance(benchmark::State& state) {
 void BM_ReplayPlantAdvance(benchmark::State& state) {
   const Command hold{CommandLevel::jerk, {0.0, 0.0}};
   MujocoPlant plant(config(), RobotParams{}, start(), te);
-  const bench::RunReplay replay(plant, [&] {
+  bench::RunReplay replay(plant, [&] {
     for (int k = 0; k < samples; ++k) plant.advance(hold, te);
   });
   DataPtr d = make_data(replay.model());
@@ -116,7 +117,7 @@ void BM_MujocoCircleRunCascadeTraction(benchmark::State& state) {
 }
 
 void BM_ReplayCircleRun(benchmark::State& state) {
-  const bench::RunReplay replay(circle("controller.type=\"twisting\""));
+  bench::RunReplay replay(circle("controller.type=\"twisting\""));
   DataPtr d = make_data(replay.model());
   for (auto _ : state) {
     replay.replay(d.get(), false);

@@ -68,7 +68,7 @@ void BM_BarePhysics(benchmark::State& state) {
 }
 
 void BM_ReplayPhysics(benchmark::State& state) {
-  const bench::RunReplay replay(load_scenario(
+  bench::RunReplay replay(load_scenario(
       scenario, {"simulation.plant=\"mujoco\"",
                  "simulation.duration=" + std::to_string(state.range(0))}));
   DataPtr d = make_data(replay.model());

@@ -95,14 +95,19 @@ void BM_BarePhysics(benchmark::State& state) {
 }
 
 void BM_ReplayPhysics(benchmark::State& state) {
-  std::vector<bench::RunReplay> replays;
-  for (const std::string& mu : parse_value_list(mu_range, "--mu"))
-    replays.emplace_back(load_scenario(bench_dir() / "circle.toml",
-                                       {"simulation.plant=\"mujoco\"", "mujoco.mu=" + mu}));
-  DataPtr d = make_data(replays.front().model());
+  // Recorded once per process: a benchmark with a minimum time is invoked more than once.
+  static std::vector<bench::RunReplay> replays = [] {
+    std::vector<bench::RunReplay> r;
+    for (const std::string& mu : parse_value_list(mu_range, "--mu"))
+      r.emplace_back(load_scenario(bench_dir() / "circle.toml",
+                                   {"simulation.plant=\"mujoco\"", "mujoco.mu=" + mu}));
+    return r;
+  }();
+  std::vector<DataPtr> data;
+  for (const bench::RunReplay& replay : replays) data.push_back(make_data(replay.model()));
   for (auto _ : state) {
-    for (const bench::RunReplay& replay : replays) replay.replay(d.get());
-    benchmark::DoNotOptimize(d->qpos[0]);
+    for (std::size_t r = 0; r < replays.size(); ++r) replays[r].replay(data[r].get());
+    benchmark::DoNotOptimize(data.back()->qpos[0]);
   }
   per_run_counters(state);
 }
