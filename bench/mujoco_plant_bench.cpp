@@ -16,6 +16,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+
 #include "run_replay.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/scenario_io.hpp"
@@ -43,10 +48,24 @@ BodyState start() {
   return s;
 }
 
+// The timed loops, out of line so that callgrind can count their instructions alone (main).
+[[gnu::noinline]] void plant_loop(MujocoPlant& plant, std::vector<double>& extra) {
+  const Command hold{CommandLevel::jerk, {0.0, 0.0}};
+  for (int k = 0; k < samples; ++k) {
+    benchmark::DoNotOptimize(plant.measure());
+    plant.advance(hold, te);
+    extra.clear();
+    plant.extra_values(extra);
+  }
+}
+
+[[gnu::noinline]] void bare_loop(const mjModel* m, mjData* d, int steps) {
+  for (int i = 0; i < steps; ++i) mj_step(m, d);
+}
+
 // The plant with the oracle's ideal sensors (0), or the lab (1) or field (2) sensors and the
 // EKF: the difference to the oracle's time is what the sensors and the EKF cost.
 void BM_PlantAdvance(benchmark::State& state) {
-  const Command hold{CommandLevel::jerk, {0.0, 0.0}};
   const SensorProfile profile = static_cast<SensorProfile>(state.range(0));
   state.SetLabel(profile_name(profile));
   for (auto _ : state) {
@@ -54,12 +73,7 @@ void BM_PlantAdvance(benchmark::State& state) {
     MujocoPlant plant(config(), RobotParams{}, start(), te, sensor_profile(profile));
     std::vector<double> extra;
     state.ResumeTiming();
-    for (int k = 0; k < samples; ++k) {
-      benchmark::DoNotOptimize(plant.measure());
-      plant.advance(hold, te);
-      extra.clear();
-      plant.extra_values(extra);
-    }
+    plant_loop(plant, extra);
     benchmark::DoNotOptimize(extra.data());
   }
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
@@ -89,7 +103,7 @@ void BM_BareMjStep(benchmark::State& state) {
     mj_copyData(d.get(), m.get(), plant.data());
     d->ctrl[0] = d->ctrl[1] = 0.03;  // about the damping compensation at 1 m/s [N m]
     state.ResumeTiming();
-    for (int i = 0; i < steps; ++i) mj_step(m.get(), d.get());
+    bare_loop(m.get(), d.get(), steps);
     benchmark::DoNotOptimize(d->qpos[0]);
   }
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
@@ -133,7 +147,40 @@ BENCHMARK(BM_ReplayPlantAdvance)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_ReplayCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 
+// One timed loop, once: `bare` (BM_BareMjStep's) or a profile's (BM_PlantAdvance's).
+int run_once(const std::string& which) {
+  const MujocoPlant base(config(), RobotParams{}, start(), te);
+  if (which == "bare") {
+    ModelPtr m(mj_copyModel(nullptr, base.model()));
+    DataPtr d = make_data(m.get());
+    mj_copyData(d.get(), m.get(), base.data());
+    d->ctrl[0] = d->ctrl[1] = 0.03;
+    bare_loop(m.get(), d.get(), static_cast<int>(sim_time / m->opt.timestep + 0.5));
+    return 0;
+  }
+  MujocoPlant plant(config(), RobotParams{}, start(), te, sensor_profile(parse_sensor_profile(which)));
+  std::vector<double> extra;
+  plant_loop(plant, extra);
+  return 0;
+}
+
 }  // namespace
 }  // namespace skidpad
 
-BENCHMARK_MAIN();
+// `mujoco_plant_bench --loop=bare|oracle|lab|field` runs that loop once; its instruction count,
+// which the machine's load does not move, is the "summary:" line of the callgrind.out.* of
+// `valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*_loop*' <this> --loop=lab`.
+int main(int argc, char** argv) {
+  const std::string_view loop = "--loop=";
+  if (argc == 2 && std::string_view(argv[1]).starts_with(loop)) try {
+      return skidpad::run_once(argv[1] + loop.size());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mujoco_plant_bench: --loop: %s\n", e.what());
+      return 2;
+    }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
