@@ -7,8 +7,12 @@
 //
 // Per wheel: slip velocity sigma = r omega - v_g [m/s] (v_g the ground speed of the wheel
 // centre along the heading, from the estimator), allowed band |sigma| <= b,
-// b = slip_max max(|v_g|, v_min) [m/s] (so the slip ratio sigma / max(|r omega|, |v_g|) stays
-// within slip_max). Sliding variables s_up = sigma - b (spin) and s_low = sigma + b (lock).
+// b = max(slip_max max(|v_g|, v_min), r omega_res) [m/s]: the slip ratio
+// sigma / max(|r omega|, |v_g|) stays within slip_max wherever the first term is the larger;
+// the second, r times the finest wheel speed the measurement resolves (0 for exact speeds;
+// 3.2 cm/s for 4096-count encoders and a 60 rad/s observer, the larger below 0.32 m/s at
+// slip_max 0.1), keeps the law from acting on quantisation. Sliding variables
+// s_up = sigma - b (spin) and s_low = sigma + b (lock).
 // Wheel dynamics I_w domega/dt = tau - r F - c omega; with the ground force F and v_g's rate
 // unchanged over one step dt, a torque tau gives
 //   dsigma/dt(tau) = dsigma/dt|_measured + (r / I_w) (tau - tau_prev),
