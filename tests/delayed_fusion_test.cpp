@@ -62,6 +62,40 @@ TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
   EXPECT_GT((none.ekf().x() - late.ekf().x()).norm(), 1e-3);
 }
 
+// A gate reset to a late fix is applied at its sampling step and re-propagated: the same as
+// resetting on time; too old a fix resets nothing.
+TEST(DelayedFusion, LateResetEqualsResetAtItsSamplingTime) {
+  const int n = 40, sampled = 20, delay = 8;
+  const Inputs in = inputs(n);
+  FixMeasurement fix;
+  fix.tick = sampled;
+  fix.p = {1.5, -2.0};  // metres off: a fix the gate rejects
+  fix.sigma = 0.02;
+  DelayedFusion on_time(filter(), 16), late(filter(), 16);
+  for (int k = 0; k < n; ++k) {
+    on_time.step(in.u[k], 5e-3, in.enc[k]);
+    late.step(in.u[k], 5e-3, in.enc[k]);
+    if (on_time.tick() == sampled) {
+      EXPECT_EQ(on_time.fuse(fix), FixOutcome::gated);
+      EXPECT_TRUE(on_time.reset(fix, 0.05, 0.05, 1.0));
+    }
+    if (late.tick() == sampled + delay) {
+      EXPECT_TRUE(late.reset(fix, 0.05, 0.05, 1.0));
+    }
+  }
+  EXPECT_TRUE(late.ekf().sliding());
+  EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
+  EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);
+  EXPECT_GT(late.ekf().x().head<2>().norm(), 1.0);  // it moved to the fix
+  FixMeasurement old = fix;
+  old.tick = n - 16;
+  const EkfState x = late.ekf().x();
+  EXPECT_FALSE(late.reset(old, 0.05, 0.05, 1.0));
+  EXPECT_EQ(late.ekf().x(), x);
+  late.end_slide();
+  EXPECT_FALSE(late.ekf().sliding());
+}
+
 TEST(DelayedFusion, TooOldAndGatedFixesLeaveTheEstimate) {
   const Inputs in = inputs(30);
   DelayedFusion f(filter(), 8);

@@ -111,8 +111,7 @@ TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
 // 3.1 m against 0.087 m at 0.8). Asserted: several times larger (5x); the runs lose the path
 // (below mu* no controller holds it; at 0.8 the drift leaves the 5 cm ball), so their status
 // is not asserted. Then fixes lost for 10 s at 1.05 mu* (0.34): once they are back, the
-// estimation error returns within 3 sigma. (Below mu* it does not: the robot loses the path
-// with fixes too, tilts up to 1.4 rad, and the planar filter gates the fixes out; README.)
+// estimation error returns within 3 sigma and stays.
 TEST(EkfOnMujoco, DeadReckoningDriftsBelowTheLimitAndFixesBringItBack) {
   auto largest_drift = [](const char* mu) {
     const RunResult r = simulate(scenario("tight-circle", {"sensors.profile=\"field\"",
@@ -140,6 +139,62 @@ TEST(EkfOnMujoco, DeadReckoningDriftsBelowTheLimitAndFixesBringItBack) {
   std::printf("fixes lost 8-18 s at mu 0.34: estimation error at 18 s %.3g m; worst |error| / "
               "sigma from 19.5 s %.2f\n", at_end_of_dropout, worst);
   EXPECT_LE(worst, 3.0);
+}
+
+// Below mu* (0.315, 0.97 mu*: inside the drift regime; at 0.31 even the oracle's robot tips
+// over) fixes lost 3-10 s while the robot slides: the dead-reckoned estimate is 1.5 m off when
+// they come back, every fix fails the gate, and without a gate reset (estimator.reset_after =
+// 0, the filter before it) it never comes back (its covariance says it is right). With it,
+// after 1 s of gated fixes the position restarts from the fix, the filter takes the tyres to
+// slide (v_x a random walk), the error returns within 3 sigma and the fixes are used again.
+// It does not stay within 3 sigma all the time: with a right estimate the law drives the robot
+// like the oracle's, sliding at 1-3 m/s, which this planar filter on these sensors does not
+// follow consistently (the fraction within 3 sigma and the NEES are printed; README).
+TEST(EkfOnMujoco, GateResetBringsTheEstimateBackBelowTheLimit) {
+  struct Back {
+    double drift = 0.0, best = 1e9, fused = 0.0, within = 0.0, nees = 0.0;  // after the return
+  };
+  auto back = [](const char* reset_after) {
+    const Outcome o = run(scenario("tight-circle", {"sensors.profile=\"field\"", "mujoco.mu=0.315",
+                                                    "sensors.dropouts=[{start=3.0,duration=7.0}]",
+                                                    std::string("estimator.reset_after=") + reset_after}));
+    const RunLog& log = o.run.log;
+    const std::vector<double> t = log.column("t_s"), ex = log.column("est_err_x_m"),
+                              ey = log.column("est_err_y_m"), sx = log.column("sd_x_m"),
+                              sy = log.column("sd_y_m"), e = log.column("est_err_pos_m"),
+                              nees = log.column("nees"), fused = log.column("fixes_fused"),
+                              gated = log.column("fixes_gated");
+    Back b;
+    std::size_t at_return = 0;
+    std::vector<double> late;
+    int n = 0, in = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (t[k] < 10.0) {
+        b.drift = e[k], at_return = k;
+        continue;
+      }
+      const double r = std::max(std::abs(ex[k]) / sx[k], std::abs(ey[k]) / sy[k]);
+      if (t[k] < 12.0) b.best = std::min(b.best, r);
+      if (t[k] >= 12.0) ++n, in += r <= 3.0, late.push_back(nees[k]);
+    }
+    const double f = fused.back() - fused[at_return], g = gated.back() - gated[at_return];
+    b.fused = f / (f + g);
+    b.within = static_cast<double>(in) / n;
+    std::nth_element(late.begin(), late.begin() + late.size() / 2, late.end());
+    b.nees = late[late.size() / 2];
+    return b;
+  };
+  const Back on = back("1"), off = back("0");
+  for (const auto& [name, b] : {std::pair{"gate reset after 1 s", &on}, std::pair{"no gate reset", &off}})
+    std::printf("mu 0.315, fixes lost 3-10 s, %s: drift at 10 s %.3g m; best |error| / sigma "
+                "10-12 s %.3g; fixes fused after 10 s %.0f%%; from 12 s within 3 sigma %.0f%% "
+                "of samples, median NEES %.3g\n",
+                name, b->drift, b->best, 100.0 * b->fused, 100.0 * b->within, b->nees);
+  EXPECT_GT(on.drift, 0.5);  // the fixes come back to a drifted estimate
+  EXPECT_LE(on.best, 3.0);
+  EXPECT_GE(on.fused, 0.2);  // the fixes are used again (28-79% over mu 0.31-0.32)
+  EXPECT_GT(off.best, 3.0);  // without the reset it does not come back
+  EXPECT_EQ(off.fused, 0.0);
 }
 
 // Fixes lost for 3 s on the tight circle at mu 0.8: the path is kept (truth error <= 5 cm)

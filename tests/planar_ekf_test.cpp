@@ -2,6 +2,8 @@
 // the transition against exact kinematics, updates and the Mahalanobis gate.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -116,6 +118,62 @@ TEST(PlanarEkf, FixUpdateShrinksCovarianceAndGateRejectsOutliers) {
   EXPECT_TRUE(h.update_fix(truth, 0.02, 2.0 * std::numbers::pi - 0.01, 0.01));
   EXPECT_LT(h.x()[2], 0.0);
   EXPECT_GT(h.x()[2], -0.01);
+}
+
+// A gate reset: M goes where the fix says (less the lever arm), with the fix's covariance plus
+// the arm's share of the heading's; the heading and velocities are kept, their one-sigma
+// raised to the floors given; the reset states lose their correlation with the others except
+// through the heading. A heading fix replaces the heading (wrapped to the nearest turn).
+TEST(PlanarEkf, GateResetPutsThePositionOnTheFixWithItsCovariance) {
+  const EkfModel m = model(SkidModel::skid);
+  std::mt19937_64 rng(3);
+  const EkfState x0 = random_state(rng);
+  EkfCov A = EkfCov::Random();
+  const EkfCov P0 = A * A.transpose() * 1e-4 + EkfCov::Identity() * 1e-6;  // correlated
+  PlanarEkf ekf(m, EkfProcessNoise{}, 0.9999, x0, P0);
+  const Eigen::Vector2d fix = fix_position(m, x0) + Eigen::Vector2d(3.0, -2.0);
+  ekf.reset_to_fix(fix, 0.02, 0.0, 0.0, 0.05, 0.5);
+  const EkfState& x = ekf.x();
+  const EkfCov& P = ekf.P();
+  EXPECT_LT((fix_position(m, x) - fix).norm(), 1e-12);
+  EXPECT_EQ(x.tail<6>(), x0.tail<6>());  // heading, velocities, biases, scale kept
+  EXPECT_NEAR(P(2, 2), std::max(P0(2, 2), 0.05 * 0.05), 1e-15);
+  EXPECT_NEAR(P(3, 3), 0.25, 1e-15);
+  EXPECT_NEAR(P(4, 4), 0.25, 1e-15);
+  const Eigen::Vector2d J = fix_position_jacobian(m, x).col(2);
+  const Eigen::Matrix2d Ppp = 0.02 * 0.02 * Eigen::Matrix2d::Identity() + P(2, 2) * J * J.transpose();
+  EXPECT_LT((P.topLeftCorner<2, 2>() - Ppp).norm(), 1e-15);
+  for (int k = 2; k < ekf_dim; ++k)  // the position's error is the fix's less J times theta's
+    EXPECT_LT((P.block<2, 1>(0, k) + J * P(2, k)).norm(), 1e-15) << k;
+  EXPECT_EQ(P, P.transpose());
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<EkfCov>(P).eigenvalues().minCoeff(), 0.0);
+  // The covariance says where the fix's site is: its predicted one-sigma is the fix's.
+  const Eigen::Matrix<double, 2, ekf_dim> H = fix_position_jacobian(m, x);
+  EXPECT_LT((H * P * H.transpose() - 0.02 * 0.02 * Eigen::Matrix2d::Identity()).norm(), 1e-15);
+
+  PlanarEkf h(m, EkfProcessNoise{}, 0.9999, x0, P0);
+  h.reset_to_fix(fix, 0.02, x0[2] + 2.0 * std::numbers::pi + 0.3, 0.01, 0.05, 0.5);
+  EXPECT_NEAR(h.x()[2], x0[2] + 0.3, 1e-12);
+  EXPECT_NEAR(h.P()(2, 2), 1e-4, 1e-18);
+  for (int k = 3; k < ekf_dim; ++k) EXPECT_EQ(h.P()(2, k), 0.0) << k;
+  EXPECT_LT((fix_position(m, h.x()) - fix).norm(), 1e-12);
+}
+
+// Slide mode: v_x is a random walk (no pull towards the skid of (6)) with the given density.
+TEST(PlanarEkf, SlideModeMakesTheSkidARandomWalk) {
+  const EkfModel m = model(SkidModel::skid);
+  EkfState x0 = EkfState::Zero();
+  x0[3] = 0.5, x0[4] = 2.0;  // sliding 0.5 m/s sideways at 2 m/s
+  PlanarEkf grip(m, EkfProcessNoise{}, 0.9999, x0, EkfCov::Identity() * 1e-4), slide = grip;
+  slide.set_slide(2.0);
+  EXPECT_TRUE(slide.sliding());
+  const ImuInput u{1.0, 0.0};
+  for (int k = 0; k < 100; ++k) grip.predict(u, 5e-3), slide.predict(u, 5e-3);
+  EXPECT_LT(grip.x()[3], 0.05);  // (6) pulls it to the gripping skid in ~10 ms
+  EXPECT_EQ(slide.x()[3], 0.5);
+  EXPECT_NEAR(slide.P()(3, 3), 1e-4 + 4.0 * 0.5, 1e-9);  // density^2 t
+  slide.set_slide(0.0);
+  EXPECT_FALSE(slide.sliding());
 }
 
 TEST(PlanarEkf, EncodersObserveTheForwardSpeedAndTheGyroBias) {

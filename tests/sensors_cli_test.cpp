@@ -29,6 +29,8 @@ TEST_F(SensorsCli, BadSensorAndEstimatorKeys) {
   expect_bad_input(circle + " --set estimator.type=ekf", {"estimator.type", "lab"});
   expect_bad_input(circle + " --set sensors.profile=lab --set estimator.skid_model=magic",
                    {"estimator.skid_model", "random_walk"});
+  expect_bad_input(circle + " --set sensors.profile=field --set estimator.reset_after=-1",
+                   {"estimator.reset_after", ">= 0"});
   expect_bad_input(circle + " --set nominal.mass=-1", {"nominal.mass", "> 0"});
   expect_bad_input("run " + scenario_path("paper-circle") + " --set sensors.profile=field",
                    {"sensors.profile", "MuJoCo plant"});

@@ -1,6 +1,9 @@
 // Sensor profiles and their validation.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "skidpad/estimation/estimator_config.hpp"
 #include "skidpad/estimation/sensors_config.hpp"
 
@@ -70,6 +73,17 @@ TEST(EstimatorConfig, TypeFollowsTheProfileAndMustMatchIt) {
   e.validate(field);
   e.gate = 1.0;
   EXPECT_THROW(e.validate(field), std::invalid_argument);
+  e.gate = 0.9999;
+  e.reset_after = 0.0;  // never reset
+  e.slide_noise = 0.0;  // no slide mode
+  e.validate(field);
+  for (double bad : {-1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    EstimatorConfig r = e, s = e, t = e;
+    r.reset_after = bad, s.slide_noise = bad, t.reset_theta = bad;
+    EXPECT_THROW(r.validate(field), std::invalid_argument);
+    EXPECT_THROW(s.validate(field), std::invalid_argument);
+    EXPECT_THROW(t.validate(field), std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -247,6 +247,9 @@ const std::map<std::string, Getter>& getters() {
     t["estimator.init_theta"] = get([](const Scenario& s) { return s.estimator.init_theta; });
     t["estimator.init_velocity"] = get([](const Scenario& s) { return s.estimator.init_velocity; });
     t["estimator.init_encoder_scale"] = get([](const Scenario& s) { return s.estimator.init_encoder_scale; });
+    t["estimator.reset_after"] = get([](const Scenario& s) { return s.estimator.reset_after; });
+    t["estimator.reset_theta"] = get([](const Scenario& s) { return s.estimator.reset_theta; });
+    t["estimator.slide_noise"] = get([](const Scenario& s) { return s.estimator.slide_noise; });
     t["nominal.mass"] = get([](const Scenario& s) { return s.nominal.mass; });
     t["nominal.yaw_inertia"] = get([](const Scenario& s) { return s.nominal.yaw_inertia; });
     t["nominal.wheel_radius"] = get([](const Scenario& s) { return s.nominal.wheel_radius; });

@@ -490,6 +490,9 @@ const std::map<std::string, Setter>& key_table() {
     t["estimator.init_theta"] = num([](Scenario& s) -> double& { return s.estimator.init_theta; });
     t["estimator.init_velocity"] = num([](Scenario& s) -> double& { return s.estimator.init_velocity; });
     t["estimator.init_encoder_scale"] = num([](Scenario& s) -> double& { return s.estimator.init_encoder_scale; });
+    t["estimator.reset_after"] = num([](Scenario& s) -> double& { return s.estimator.reset_after; });
+    t["estimator.reset_theta"] = num([](Scenario& s) -> double& { return s.estimator.reset_theta; });
+    t["estimator.slide_noise"] = num([](Scenario& s) -> double& { return s.estimator.slide_noise; });
     // [nominal]: scale factors of the controller's and torque map's model
     t["nominal.mass"] = num([](Scenario& s) -> double& { return s.nominal.mass; });
     t["nominal.yaw_inertia"] = num([](Scenario& s) -> double& { return s.nominal.yaw_inertia; });

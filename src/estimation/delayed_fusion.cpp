@@ -31,14 +31,29 @@ FixOutcome DelayedFusion::fuse(const FixMeasurement& fix) {
     ekf_.set(x_now, P_now);
     return FixOutcome::gated;
   }
-  at(fix.tick).x = ekf_.x(), at(fix.tick).P = ekf_.P();
-  for (long long k = fix.tick + 1; k <= tick_; ++k) {
+  propagate_from(fix.tick);
+  return FixOutcome::fused;
+}
+
+bool DelayedFusion::reset(const FixMeasurement& fix, double theta_sigma, double v_sigma,
+                          double slide_noise) {
+  if (fix.tick < oldest_ || fix.tick > tick_) return false;
+  const Step& base = at(fix.tick);
+  ekf_.set(base.x, base.P);
+  ekf_.reset_to_fix(fix.p, fix.sigma, fix.heading, fix.heading_sigma, theta_sigma, v_sigma);
+  ekf_.set_slide(slide_noise);
+  propagate_from(fix.tick);
+  return true;
+}
+
+void DelayedFusion::propagate_from(long long tick) {
+  at(tick).x = ekf_.x(), at(tick).P = ekf_.P();
+  for (long long k = tick + 1; k <= tick_; ++k) {
     Step& s = at(k);
     ekf_.predict(s.u, s.dt);
     if (s.enc) ekf_.update_encoders(s.enc->z, s.enc->R, s.u);
     s.x = ekf_.x(), s.P = ekf_.P();
   }
-  return FixOutcome::fused;
 }
 
 }  // namespace skidpad

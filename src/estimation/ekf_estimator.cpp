@@ -41,6 +41,10 @@ EkfEstimator::EkfEstimator(const EstimatorConfig& config, const SensorsConfig& s
       enc_(encoders),
       gyro_var_(sensors.gyro_density * sensors.gyro_density / imu_dt),
       slip_(config.encoder_slip),
+      reset_after_(config.reset_after),
+      reset_theta_(config.reset_theta),
+      reset_velocity_(config.init_velocity),
+      slide_noise_(config.slide_noise),
       fusion_(initial_filter(config, sensors, model, initial, noise),
               static_cast<std::size_t>(std::ceil(sensors.fix_latency / imu_dt)) + 2),
       last_counts_(counts0),
@@ -69,7 +73,19 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
     enc = m;
     last_counts_ = counts;
   }
-  if (!fusion_.step(u, imu_dt_, enc)) ++counters_.encoders_gated;
+  const bool encoders_accepted = fusion_.step(u, imu_dt_, enc);
+  if (!encoders_accepted) ++counters_.encoders_gated;
+  // Slide mode ends once the encoders have agreed with the estimate for reset_after: the
+  // wheels roll on the ground again.
+  if (!fusion_.ekf().sliding() || !encoders_accepted) {
+    gripping_since_ = -1;
+  } else if (gripping_since_ < 0) {
+    gripping_since_ = fusion_.tick();
+  } else if ((fusion_.tick() - gripping_since_) * imu_dt_ >= reset_after_ - 1e-9) {
+    fusion_.end_slide();
+    ++counters_.slides_ended;
+    gripping_since_ = -1;
+  }
   gyro_z_ = u.gyro_z;
   deliver();
   const EkfState& x = fusion_.ekf().x();
@@ -88,9 +104,23 @@ void EkfEstimator::on_fix(FixMeasurement fix, double latency) {
 
 void EkfEstimator::deliver() {
   while (!pending_.empty() && pending_.front().first <= fusion_.tick()) {
-    switch (fusion_.fuse(pending_.front().second)) {
-      case FixOutcome::fused: ++counters_.fixes_fused; break;
-      case FixOutcome::gated: ++counters_.fixes_gated; break;
+    const FixMeasurement& fix = pending_.front().second;
+    switch (fusion_.fuse(fix)) {
+      case FixOutcome::fused:
+        ++counters_.fixes_fused;
+        gated_since_ = -1;
+        break;
+      case FixOutcome::gated:
+        ++counters_.fixes_gated;
+        if (gated_since_ < 0) gated_since_ = fix.tick;
+        // Gated for reset_after: the filter will not come back by itself (its covariance
+        // says it is right); start again from the fix.
+        if (reset_after_ > 0.0 && (fix.tick - gated_since_) * imu_dt_ >= reset_after_ - 1e-9 &&
+            fusion_.reset(fix, reset_theta_, reset_velocity_, slide_noise_)) {
+          ++counters_.gate_resets;
+          gated_since_ = -1;
+        }
+        break;
       case FixOutcome::too_old: ++counters_.fixes_too_old; break;
     }
     pending_.pop_front();

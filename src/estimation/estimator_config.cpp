@@ -29,10 +29,15 @@ void EstimatorConfig::validate(const SensorsConfig& sensors) const {
       {"vx_noise", vx_noise},         {"vy_noise", vy_noise},       {"pose_noise", pose_noise},
       {"encoder_slip", encoder_slip}, {"init_position", init_position},
       {"init_theta", init_theta},     {"init_velocity", init_velocity},
-      {"init_encoder_scale", init_encoder_scale}, {"wheel_bandwidth", wheel_bandwidth}};
+      {"init_encoder_scale", init_encoder_scale}, {"wheel_bandwidth", wheel_bandwidth},
+      {"reset_theta", reset_theta}};
   for (const auto& [key, v] : positive)
     if (!std::isfinite(v) || v <= 0.0) fail(key, "must be finite and > 0", v);
   if (!(gate > 0.0 && gate < 1.0)) fail("gate", "must be in (0, 1)", gate);
+  if (!std::isfinite(reset_after) || reset_after < 0.0)
+    fail("reset_after", "must be finite and >= 0 (0: never reset)", reset_after);
+  if (!std::isfinite(slide_noise) || slide_noise < 0.0)
+    fail("slide_noise", "must be finite and >= 0 (0: no slide mode)", slide_noise);
 }
 
 }  // namespace skidpad

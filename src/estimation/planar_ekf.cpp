@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>  // inverse()
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -112,6 +113,11 @@ Eigen::Matrix<double, 2, ekf_dim> fix_position_jacobian(const EkfModel& model, c
 PlanarEkf::PlanarEkf(const EkfModel& model, const EkfProcessNoise& q, double gate,
                      const EkfState& x0, const EkfCov& P0)
     : model_(model),
+      slide_model_([&] {
+        EkfModel m = model;
+        m.skid = SkidModel::random_walk;
+        return m;
+      }()),
       q_(q),
       gate_chi2_{chi_square_quantile(gate, 1), chi_square_quantile(gate, 2),
                  chi_square_quantile(gate, 3)},
@@ -119,7 +125,7 @@ PlanarEkf::PlanarEkf(const EkfModel& model, const EkfProcessNoise& q, double gat
       P_(P0) {}
 
 void PlanarEkf::predict(const ImuInput& u, double dt) {
-  const LinearisedStep s = linearised_step(model_, x_, u, dt);
+  const LinearisedStep s = linearised_step(sliding() ? slide_model_ : model_, x_, u, dt);
   x_ = s.next;
   // P+ = F P F' with F = I + G: FP = P + G P by rows, then P+ = FP + FP G' by columns
   // (240 multiply-adds; two dense 8 x 8 products take 1024).
@@ -133,7 +139,8 @@ void PlanarEkf::predict(const ImuInput& u, double dt) {
 #pragma GCC unroll 15
   for (std::size_t e = 0; e < g_pattern.size(); ++e)
     P_.col(g_pattern[e].row) += s.G[e] * FP.col(g_pattern[e].col);
-  const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, q_.v_x, q_.v_y, q_.b_g, q_.b_a, q_.k_e};
+  const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, sliding() ? slide_noise_ : q_.v_x,
+                             q_.v_y,   q_.b_g,  q_.b_a,   q_.k_e};
   for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * dt;
 }
 
@@ -189,6 +196,31 @@ bool PlanarEkf::update_fix(const Eigen::Vector2d& p, double sigma, double headin
   const SparseRows<5> H{{Hp[0], Hp[1], Hp[2], Hp[3], {2, TH, 1.0}}};
   const Eigen::Vector3d r(sigma * sigma, sigma * sigma, heading_sigma * heading_sigma);
   return update<3>(nu, H, Eigen::Matrix3d(r.asDiagonal()));
+}
+
+void PlanarEkf::reset_to_fix(const Eigen::Vector2d& p, double sigma, double heading,
+                             double heading_sigma, double theta_sigma, double v_sigma) {
+  // Heading: the fix's (a new error, uncorrelated), or the filter's with independent noise
+  // added up to theta_sigma; velocities the same up to v_sigma.
+  auto at_least = [this](int i, double sd) { P_(i, i) = std::max(P_(i, i), sd * sd); };
+  if (heading_sigma > 0.0) {
+    x_[TH] += wrap_angle(heading - x_[TH]);
+    P_.row(TH).setZero();
+    P_.col(TH).setZero();
+    P_(TH, TH) = heading_sigma * heading_sigma;
+  } else {
+    at_least(TH, theta_sigma);
+  }
+  at_least(VX, v_sigma);
+  at_least(VY, v_sigma);
+  // p_M = p - a(theta) with the arm a: its error is the fix's (independent) less J = da/dtheta
+  // times the heading's.
+  const Eigen::Vector2d J = fix_position_jacobian(model_, x_).col(TH);
+  x_.segment<2>(PX) += p - fix_position(model_, x_);
+  const Eigen::Matrix<double, 2, ekf_dim> C = -J * P_.row(TH);
+  P_.middleRows<2>(PX) = C;
+  P_.middleCols<2>(PX) = C.transpose();
+  P_.block<2, 2>(PX, PX) = sigma * sigma * Eigen::Matrix2d::Identity() + P_(TH, TH) * J * J.transpose();
 }
 
 }  // namespace skidpad

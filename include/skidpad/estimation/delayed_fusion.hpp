@@ -37,6 +37,11 @@ class DelayedFusion {
   bool step(const ImuInput& u, double dt, const std::optional<EncoderMeasurement>& enc);
   // A fix sampled at fix.tick <= tick(); re-propagates the steps after it.
   FixOutcome fuse(const FixMeasurement& fix);
+  // A gate reset (PlanarEkf::reset_to_fix) at the fix's sampling step, re-propagated in
+  // slide mode of density slide_noise (0: none); false when the fix is older than the history.
+  bool reset(const FixMeasurement& fix, double theta_sigma, double v_sigma, double slide_noise);
+  // Leaves slide mode from the next step on.
+  void end_slide() { ekf_.set_slide(0.0); }
 
   long long tick() const { return tick_; }
   const PlanarEkf& ekf() const { return ekf_; }
@@ -51,6 +56,8 @@ class DelayedFusion {
     EkfCov P;
   };
   Step& at(long long tick) { return history_[static_cast<std::size_t>(tick) % history_.size()]; }
+  // Stores the filter as the posterior of `tick` and re-propagates the steps after it.
+  void propagate_from(long long tick);
 
   PlanarEkf ekf_;
   std::vector<Step> history_;  // ring buffer indexed by tick

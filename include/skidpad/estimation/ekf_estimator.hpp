@@ -29,6 +29,8 @@ struct EncoderCounts {
 struct FusionCounters {
   long long fixes_fused = 0, fixes_gated = 0, fixes_too_old = 0;
   long long encoders_gated = 0;
+  long long gate_resets = 0;  // estimator.reset_after: resets to a gated fix
+  long long slides_ended = 0;  // returns from slide mode to the skid model
 };
 
 class EkfEstimator {
@@ -63,6 +65,10 @@ class EkfEstimator {
   const EncoderGeometry enc_;
   const double gyro_var_;  // white-noise variance of one gyro sample [rad^2/s^2]
   const double slip_;      // [m/s]
+  const double reset_after_, reset_theta_, reset_velocity_;  // [s], [rad], [m/s]
+  const double slide_noise_;    // [m/s^2/sqrt(Hz)]
+  long long gated_since_ = -1;  // sampling tick of the first fix gated since one was used
+  long long gripping_since_ = -1;  // in slide mode: first tick of the encoders' accepted run
   DelayedFusion fusion_;
   EncoderCounts last_counts_;
   double gyro_z_ = 0.0;    // latest gyro sample [rad/s]

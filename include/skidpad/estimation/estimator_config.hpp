@@ -33,6 +33,14 @@ struct EstimatorConfig {
   double init_theta = 0.01;     // heading [rad]
   double init_velocity = 0.05;  // v_x, v_y [m/s]
   double init_encoder_scale = 0.02;  // encoder scale error [-]
+  // Gate reset: once fixes have been gated this long [s] (0: never), the position is reset
+  // to the next gated fix with its covariance; without a heading fix the heading's one-sigma
+  // is raised to reset_theta [rad] and the velocities' to init_velocity, if below. The filter
+  // then takes the tyres to slide (v_x a random walk of density slide_noise [m/s^2/sqrt(Hz)];
+  // 0: keep the skid model) until the encoders have been accepted for reset_after.
+  double reset_after = 1.0;
+  double reset_theta = 0.05;
+  double slide_noise = 1.0;
 
   // Throws std::invalid_argument("estimator.<key>: problem (value)"), also for an oracle
   // estimator with a sensor profile that has no ideal sensors.

@@ -79,6 +79,17 @@ class PlanarEkf {
   bool update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R, const ImuInput& u);
   // A fix of the site's position (sigma per axis [m]) and, if heading_sigma > 0, the heading.
   bool update_fix(const Eigen::Vector2d& p, double sigma, double heading, double heading_sigma);
+  // Gate reset to a fix (no gate): M's position to the fix's less the lever arm, with the
+  // fix's covariance (and the arm's share of the heading's); the heading to the fix's if
+  // heading_sigma > 0, else kept with its one-sigma raised to theta_sigma [rad] if below;
+  // v_x, v_y kept, their one-sigma raised to v_sigma [m/s] if below.
+  void reset_to_fix(const Eigen::Vector2d& p, double sigma, double heading, double heading_sigma,
+                    double theta_sigma, double v_sigma);
+
+  // Slide mode (after a gate reset: the tyres have left model (6)): v_x a random walk of
+  // density noise [m/s^2/sqrt(Hz)]; 0 returns to the configured skid model.
+  void set_slide(double noise) { slide_noise_ = noise; }
+  bool sliding() const { return slide_noise_ > 0.0; }
 
   const EkfState& x() const { return x_; }
   const EkfCov& P() const { return P_; }
@@ -99,10 +110,12 @@ class PlanarEkf {
               const Eigen::Matrix<double, M, M>& R);
 
   const EkfModel model_;
+  const EkfModel slide_model_;  // model_ with v_x a random walk
   const EkfProcessNoise q_;
   const double gate_chi2_[3];  // thresholds for 1, 2, 3 dimensions
   EkfState x_;
   EkfCov P_;
+  double slide_noise_ = 0.0;  // [m/s^2/sqrt(Hz)], 0: not sliding
 };
 
 }  // namespace skidpad
