@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 
 #include "skidpad/estimation/delayed_fusion.hpp"
 
@@ -36,24 +37,30 @@ Inputs inputs(int n) {
   return in;
 }
 
-TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
-  const int n = 40, sampled = 20, delay = 8;
-  const Inputs in = inputs(n);
-  FixMeasurement fix;
-  fix.tick = sampled;
-  fix.p = {0.03, -0.08};  // near the site (M moved ~0.1 m along +y; the site is 0.2 m behind)
-  fix.sigma = 0.02;
+// Two filters on the same n inputs: `apply` acts on the first at fix.tick, on the second
+// `delay` steps later.
+template <class Apply>
+std::pair<DelayedFusion, DelayedFusion> on_time_and_late(const Inputs& in, const FixMeasurement& fix,
+                                                         int delay, Apply apply) {
   DelayedFusion on_time(filter(), 16), late(filter(), 16);
-  for (int k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < in.u.size(); ++k) {
     on_time.step(in.u[k], 5e-3, in.enc[k]);
     late.step(in.u[k], 5e-3, in.enc[k]);
-    if (on_time.tick() == sampled) {
-      EXPECT_EQ(on_time.fuse(fix), FixOutcome::fused);
-    }
-    if (late.tick() == sampled + delay) {
-      EXPECT_EQ(late.fuse(fix), FixOutcome::fused);
-    }
+    if (on_time.tick() == fix.tick) apply(on_time);
+    if (late.tick() == fix.tick + delay) apply(late);
   }
+  return {on_time, late};
+}
+
+TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
+  const int n = 40;
+  const Inputs in = inputs(n);
+  FixMeasurement fix;
+  fix.tick = 20;
+  fix.p = {0.03, -0.08};  // near the site (M moved ~0.1 m along +y; the site is 0.2 m behind)
+  fix.sigma = 0.02;
+  const auto [on_time, late] =
+      on_time_and_late(in, fix, 8, [&](DelayedFusion& f) { EXPECT_EQ(f.fuse(fix), FixOutcome::fused); });
   EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
   EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);
   // And it changed the estimate against a filter without the fix.
@@ -65,24 +72,16 @@ TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
 // A gate reset to a late fix is applied at its sampling step and re-propagated: the same as
 // resetting on time; too old a fix resets nothing.
 TEST(DelayedFusion, LateResetEqualsResetAtItsSamplingTime) {
-  const int n = 40, sampled = 20, delay = 8;
+  const int n = 40;
   const Inputs in = inputs(n);
   FixMeasurement fix;
-  fix.tick = sampled;
+  fix.tick = 20;
   fix.p = {1.5, -2.0};  // metres off: a fix the gate rejects
   fix.sigma = 0.02;
-  DelayedFusion on_time(filter(), 16), late(filter(), 16);
-  for (int k = 0; k < n; ++k) {
-    on_time.step(in.u[k], 5e-3, in.enc[k]);
-    late.step(in.u[k], 5e-3, in.enc[k]);
-    if (on_time.tick() == sampled) {
-      EXPECT_EQ(on_time.fuse(fix), FixOutcome::gated);
-      EXPECT_TRUE(on_time.reset(fix, 0.05, 0.05, 1.0));
-    }
-    if (late.tick() == sampled + delay) {
-      EXPECT_TRUE(late.reset(fix, 0.05, 0.05, 1.0));
-    }
-  }
+  auto [on_time, late] = on_time_and_late(in, fix, 8, [&](DelayedFusion& f) {
+    EXPECT_EQ(f.fuse(fix), FixOutcome::gated);
+    EXPECT_TRUE(f.reset(fix, 0.05, 0.05, 1.0));
+  });
   EXPECT_TRUE(late.ekf().sliding());
   EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
   EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);
