@@ -80,11 +80,9 @@ void BM_PlantAdvance(benchmark::State& state) {
 }
 
 void BM_ReplayPlantAdvance(benchmark::State& state) {
-  const Command hold{CommandLevel::jerk, {0.0, 0.0}};
   MujocoPlant plant(config(), RobotParams{}, start(), te);
-  bench::RunReplay replay(plant, [&] {
-    for (int k = 0; k < samples; ++k) plant.advance(hold, te);
-  });
+  std::vector<double> extra;
+  bench::RunReplay replay(plant, [&] { plant_loop(plant, extra); });
   DataPtr d = make_data(replay.model());
   for (auto _ : state) {
     replay.replay(d.get(), false);
@@ -93,18 +91,29 @@ void BM_ReplayPlantAdvance(benchmark::State& state) {
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_BareMjStep(benchmark::State& state) {
-  const MujocoPlant plant(config(), RobotParams{}, start(), te);
-  ModelPtr m(mj_copyModel(nullptr, plant.model()));
-  DataPtr d = make_data(m.get());
+// Bare mj_step on a copy of the plant's compiled model from its start, under a constant
+// torque: about the damping compensation at 1 m/s [N m].
+struct Bare {
+  const MujocoPlant plant{config(), RobotParams{}, start(), te};
+  const ModelPtr m{mj_copyModel(nullptr, plant.model())};
+  const DataPtr d = make_data(m.get());
   const int steps = static_cast<int>(sim_time / m->opt.timestep + 0.5);
+
+  void reset() const {
+    mj_copyData(d.get(), m.get(), plant.data());
+    d->ctrl[0] = d->ctrl[1] = 0.03;
+  }
+  void run() const { bare_loop(m.get(), d.get(), steps); }
+};
+
+void BM_BareMjStep(benchmark::State& state) {
+  const Bare bare;
   for (auto _ : state) {
     state.PauseTiming();
-    mj_copyData(d.get(), m.get(), plant.data());
-    d->ctrl[0] = d->ctrl[1] = 0.03;  // about the damping compensation at 1 m/s [N m]
+    bare.reset();
     state.ResumeTiming();
-    bare_loop(m.get(), d.get(), steps);
-    benchmark::DoNotOptimize(d->qpos[0]);
+    bare.run();
+    benchmark::DoNotOptimize(bare.d->qpos[0]);
   }
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -149,13 +158,10 @@ BENCHMARK(BM_ReplayCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2)
 
 // One timed loop, once: `bare` (BM_BareMjStep's) or a profile's (BM_PlantAdvance's).
 int run_once(const std::string& which) {
-  const MujocoPlant base(config(), RobotParams{}, start(), te);
   if (which == "bare") {
-    ModelPtr m(mj_copyModel(nullptr, base.model()));
-    DataPtr d = make_data(m.get());
-    mj_copyData(d.get(), m.get(), base.data());
-    d->ctrl[0] = d->ctrl[1] = 0.03;
-    bare_loop(m.get(), d.get(), static_cast<int>(sim_time / m->opt.timestep + 0.5));
+    const Bare bare;
+    bare.reset();
+    bare.run();
     return 0;
   }
   MujocoPlant plant(config(), RobotParams{}, start(), te, sensor_profile(parse_sensor_profile(which)));

@@ -16,7 +16,11 @@ for d in munged slurmctld slurmd sbatch squeue sinfo scontrol scancel; do
   command -v "$d" >/dev/null || skip "$d not installed (scripts/install-deps installs slurmctld, slurmd, munge)"
 done
 
-tmp=$(mktemp -d /tmp/skidpad-slurm.XXXXXX)  # short: unix socket paths are limited
+# Under TMPDIR, unless that would make the daemons' unix socket paths (108 bytes at most)
+# too long: then under /tmp, which every POSIX system has.
+base=${TMPDIR:-/tmp}
+[ ${#base} -le 48 ] || base=/tmp
+tmp=$(mktemp -d "$base/skidpad-slurm.XXXXXX")
 pids=()
 cleanup() {
   local rc=$?

@@ -127,7 +127,7 @@ PlanarEkf::PlanarEkf(const EkfModel& model, const EkfProcessNoise& q, double gat
 void PlanarEkf::predict(const ImuInput& u, double dt) {
   const LinearisedStep s = linearised_step(sliding() ? slide_model_ : model_, x_, u, dt);
   x_ = s.next;
-  // P+ = F P F' with F = I + G: FP = P + G P by rows, then P+ = FP + FP G' by columns
+  // P+ = F P F' with F = I + G: FP = P + G P, then P+ = FP + FP G', each column by column
   // (240 multiply-adds; two dense 8 x 8 products take 1024).
   EkfCov FP;
   for (int j = 0; j < ekf_dim; ++j) {
@@ -168,8 +168,9 @@ bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N
   // triangular solve with 8 right-hand sides.
   const Mat8M K = PHt * MatMM(S.inverse());
   x_ += K * nu;
-  // Joseph form (I - K H) P (I - K H)' + K R K' (symmetric, PSD for any K), grouped through
-  // the 8 x M factors: A = (I - K H) P = P - K (P H')' as P is symmetric, then
+  // Joseph form (I - K H) P (I - K H)' + K R K' (in exact arithmetic symmetric and PSD for
+  // any K; as computed, symmetric to rounding), grouped through the 8 x M factors:
+  // A = (I - K H) P = P - K (P H')' as P is symmetric, then
   // A (I - K H)' + K R K' = A - (A H' - K R) K'. A H' - K R is P H' - K S, zero for the exact
   // gain, but only computed from A does P stay positive definite (lab's 1 mm fixes).
   const EkfCov A = P_ - K * PHt.transpose();

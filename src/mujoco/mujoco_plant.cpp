@@ -131,7 +131,8 @@ void MujocoPlant::configure(const RobotParams& robot) {
   rescale_mass(m, d_.get(), el_, robot.m, file_);
   set_up_contacts(m, el_, config_);
   drive_ = extract_drive(m, d_.get(), el_, l_);
-  if (config_.traction.value_or(false)) slip_.emplace(config_.traction_gains, drive_.r, drive_.I_w, wheel_resolution_);
+  if (config_.traction.value_or(false))
+    slip_.emplace(config_.traction_gains, drive_.r, drive_.I_w, wheel_resolution_);
 }
 
 void MujocoPlant::place(const BodyState& initial) {
