@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -65,13 +66,14 @@ TEST(HighFrequencyPower, CutOffMustLieBelowNyquist) {
 }
 
 // A log with the run's base columns, all zero, sampled at kTe for `duration` [s], with
-// `fill(column name, t)` giving the values of the columns it knows.
+// `fill(column name, t)` giving the values of the columns it knows; `extra` columns follow.
 template <class Fill>
-RunLog synthetic_log(double duration, Fill fill) {
-  const std::vector<std::string> columns = {
+RunLog synthetic_log(double duration, Fill fill, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> columns = {
       "t_s", "x_err_m", "y_err_m", "theta_err_rad", "vx_err_mps", "vy_err_mps", "vtheta_err_mps",
       "s1_mps", "s2_mps", "ds1_mps2", "ds2_mps2", "w1_tilde_mps3", "w2_tilde_mps3",
       "tau_left_Nm", "tau_right_Nm", "omega_left_radps", "omega_right_radps"};
+  columns.insert(columns.end(), extra.begin(), extra.end());
   RunLog log(columns);
   std::vector<double> row(columns.size());
   for (long k = 0; k <= std::lround(duration / kTe); ++k) {
@@ -122,6 +124,31 @@ TEST(MetricsAccumulator, ALogThatLeavesTheBallAtTheEndNeverConverges) {
   run.log = synthetic_log(4.0, [](const std::string&, long) { return 0.0; });
   EXPECT_EQ(compute_metrics(run, MetricsConfig{}, kTe).convergence_time, 0.0);
 
+}
+
+// A failed filter's samples (NEES NaN: its covariance not positive definite) are counted and
+// left out of the mean NEES; a run without them has no count.
+TEST(MetricsAccumulator, UndefinedNeesSamplesAreCountedAndLeftOutOfTheMean) {
+  const std::vector<std::string> est = {"est_err_pos_m", "est_err_theta_rad", "est_err_vx_mps",
+                                        "nees"};
+  const auto run_with = [&](bool failures) {
+    RunResult run;
+    run.log = synthetic_log(10.0, [&](const std::string& c, long k) {
+      if (c != "nees") return 0.0;
+      return failures && k % 10 == 3 ? std::numeric_limits<double>::quiet_NaN() : 4.0 + (k % 2);
+    }, est);
+    MetricsConfig config;
+    config.settle_time = 5.0;
+    return compute_metrics(run, config, kTe).estimation;
+  };
+  const auto failed = run_with(true);
+  EXPECT_EQ(failed.at("nees_undefined_samples"), 100.0);  // k = 3, 13, ..., 993 of 0..1000
+  // k = 0..1000: 501 even samples of 4, and 400 of the 500 odd ones of 5 left.
+  EXPECT_NEAR(failed.at("nees_mean"), (501 * 4.0 + 400 * 5.0) / 901.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(failed.at("nees_mean_settled")));
+  const auto clean = run_with(false);
+  EXPECT_EQ(clean.count("nees_undefined_samples"), 0u);
+  EXPECT_NEAR(clean.at("nees_mean"), (501 * 4.0 + 500 * 5.0) / 1001.0, 1e-12);
 }
 
 // The high-frequency columns spilled to a file in blocks of any size give the numbers of

@@ -272,6 +272,7 @@ struct MetricsAccumulator::State {
   int est_pos = -1, est_theta = -1, est_vx = -1, nees = -1;
   StatsSum est_pos_stats, est_theta_stats, est_vx_stats;
   double nees_sum = 0.0, nees_sum_settled = 0.0;
+  std::size_t nees_n = 0, nees_n_settled = 0, nees_undefined = 0;  // NaN: P not definite
   StatusTracker status{config};
 
   double tv_rate(double tv, double t0, std::size_t k0) const {
@@ -375,8 +376,12 @@ void MetricsAccumulator::append(std::span<const double> row) {
     S.est_pos_stats.add(at(S.est_pos), settled);
     S.est_theta_stats.add(at(S.est_theta), settled);
     S.est_vx_stats.add(at(S.est_vx), settled);
-    S.nees_sum += at(S.nees);
-    if (settled) S.nees_sum_settled += at(S.nees);
+    if (const double nees = at(S.nees); std::isnan(nees)) {
+      ++S.nees_undefined;
+    } else {
+      S.nees_sum += nees, ++S.nees_n;
+      if (settled) S.nees_sum_settled += nees, ++S.nees_n_settled;
+    }
   }
   S.prev.assign(row.begin(), row.end());
   S.t_last = t;
@@ -446,9 +451,11 @@ Metrics MetricsAccumulator::finish(const RunOutcome& run) {
     m.estimation["rms_skid_settled_mps"] = vx.rms_settled;
     m.estimation["peak_skid_err_mps"] = vx.max;
     m.estimation["peak_skid_err_settled_mps"] = vx.max_settled;
-    m.estimation["nees_mean"] = S.nees_sum / static_cast<double>(S.n);
-    const std::size_t n_settled = S.est_pos_stats.n_settled;
-    if (n_settled) m.estimation["nees_mean_settled"] = S.nees_sum_settled / static_cast<double>(n_settled);
+    // Means over the samples where the NEES is defined; the others are counted, if any.
+    if (S.nees_n) m.estimation["nees_mean"] = S.nees_sum / static_cast<double>(S.nees_n);
+    if (S.nees_n_settled)
+      m.estimation["nees_mean_settled"] = S.nees_sum_settled / static_cast<double>(S.nees_n_settled);
+    if (S.nees_undefined) m.estimation["nees_undefined_samples"] = S.nees_undefined;
     m.estimation["nees_dof"] = 5;
   }
   return m;

@@ -3,13 +3,14 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <deque>
+#include <limits>
 #include <map>
 #include <mutex>
-#include <cmath>
 #include <stdexcept>
 
 #include "skidpad/core/checks.hpp"
@@ -71,13 +72,16 @@ Estimator MujocoPlant::start(const RobotParams& robot, const BodyState& initial,
   estimator.validate(sensors);
   nominal.validate();
   el_ = RobotElements::find(m_.get(), file_);
-  if (estimator.resolved(sensors) == EstimatorType::ekf)  // before configure() uses it
+  if (estimator.resolved(sensors) == EstimatorType::ekf)  // before the traction control uses it
     wheel_resolution_ = speed_resolution(EncoderModel{sensors.encoder_cpr}.step(),
                                          estimator.wheel_bandwidth);
   WarningCapture warnings;
   try {
     configure(robot);
     drive_ = nominal_drive(drive_, nominal);
+    // The traction control knows the wheels as the torque map does: nominal r and I_w.
+    if (config_.traction.value_or(false))
+      slip_.emplace(config_.traction_gains, drive_.r, drive_.I_w, wheel_resolution_);
     place(initial);
   } catch (const MujocoError& e) {
     throw std::invalid_argument("mujoco.model: " + file_ + ": at rest before t = 0: " + e.what());
@@ -131,8 +135,6 @@ void MujocoPlant::configure(const RobotParams& robot) {
   rescale_mass(m, d_.get(), el_, robot.m, file_);
   set_up_contacts(m, el_, config_);
   drive_ = extract_drive(m, d_.get(), el_, l_);
-  if (config_.traction.value_or(false))
-    slip_.emplace(config_.traction_gains, drive_.r, drive_.I_w, wheel_resolution_);
 }
 
 void MujocoPlant::place(const BodyState& initial) {
@@ -508,9 +510,10 @@ void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>&
   err << e.p_WM.x() - truth.p_WM.x(), e.p_WM.y() - truth.p_WM.y(),
       wrap_angle(e.theta - truth.theta), e.v_x - truth.v_x, e.v_y - truth.v_y;
   const Eigen::Matrix<double, 5, 5> P5 = P.topLeftCorner<5, 5>();
-  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> llt(P5);  // LDLT only if P5 lost definiteness
-  const double nees =
-      err.dot(llt.info() == Eigen::Success ? llt.solve(err).eval() : P5.ldlt().solve(err).eval());
+  const Eigen::LLT<Eigen::Matrix<double, 5, 5>> llt(P5);
+  // A P5 that is not positive definite is a failed filter: NaN, counted by the metrics.
+  const double nees = llt.info() == Eigen::Success ? err.dot(llt.solve(err))
+                                                   : std::numeric_limits<double>::quiet_NaN();
   const FusionCounters& n = ekf_->counters();
   const BodyState now = ekf_->current();  // what the torque map's next step sees
   const Eigen::Vector2d slip_seen =  // rim minus ground speed [m/s]
