@@ -1,13 +1,39 @@
 // The Kalibr IMU noise model and the encoder's quantisation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "skidpad/estimation/sensor_models.hpp"
 
 namespace skidpad {
 namespace {
+
+// The draws are standard normal: Kolmogorov-Smirnov distance to the normal CDF below its
+// 1% critical value, and the tails beyond 3 and 4 sigma as often as they should be (the
+// ziggurat's tail and wedges are where a sampler goes wrong), for two seeds.
+TEST(GaussianSource, DrawsAreStandardNormal) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    GaussianSource noise(seed);
+    const int n = 400000;
+    std::vector<double> z(n);
+    for (double& v : z) v = noise();
+    std::sort(z.begin(), z.end());
+    double ks = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double cdf = 0.5 * std::erfc(-z[i] / std::numbers::sqrt2);
+      ks = std::max({ks, cdf - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - cdf});
+    }
+    EXPECT_LT(ks, 1.63 / std::sqrt(n)) << seed;
+    for (double k : {3.0, 4.0}) {
+      const double p = std::erfc(k / std::numbers::sqrt2);  // P(|z| > k)
+      const auto beyond = std::count_if(z.begin(), z.end(), [k](double v) { return std::abs(v) > k; });
+      EXPECT_NEAR(static_cast<double>(beyond), n * p, 4.0 * std::sqrt(n * p)) << seed << " " << k;
+    }
+  }
+}
 
 // Discrete white noise has sigma = density / sqrt(dt), at two rates.
 TEST(KalibrAxis, WhiteNoiseSigmaIsDensityOverRootDt) {

@@ -7,15 +7,18 @@
 
 namespace skidpad {
 
-// Standard normal draws from one seeded generator: same seed, same sequence.
+// Standard normal draws from one seeded generator: same seed, same sequence (on any standard
+// library: the Mersenne Twister is specified, std::normal_distribution is not). The ziggurat
+// method (Marsaglia and Tsang 2000, with Doornik's 2005 independent layer index): one 64-bit
+// draw per sample 99% of the time, against two, a log and a square root for Marsaglia's polar
+// method.
 class GaussianSource {
  public:
   explicit GaussianSource(std::uint64_t seed) : rng_(seed) {}
-  double operator()() { return normal_(rng_); }
+  double operator()();
 
  private:
   std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
 // One IMU axis, Kalibr's noise model: reading = truth + bias + white, where the white noise
