@@ -31,6 +31,8 @@ TEST_F(SensorsCli, BadSensorAndEstimatorKeys) {
                    {"estimator.skid_model", "random_walk"});
   expect_bad_input(circle + " --set sensors.profile=field --set estimator.reset_after=-1",
                    {"estimator.reset_after", ">= 0"});
+  expect_bad_input(circle + " --set sensors.profile=lab --set estimator.encoder_period=0",
+                   {"estimator.encoder_period", "> 0"});
   expect_bad_input(circle + " --set nominal.mass=-1", {"nominal.mass", "> 0"});
   expect_bad_input("run " + scenario_path("paper-circle") + " --set sensors.profile=field",
                    {"sensors.profile", "MuJoCo plant"});

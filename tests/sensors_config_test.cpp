@@ -78,12 +78,17 @@ TEST(EstimatorConfig, TypeFollowsTheProfileAndMustMatchIt) {
   e.slide_noise = 0.0;  // no slide mode
   e.validate(field);
   for (double bad : {-1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
-    EstimatorConfig r = e, s = e, t = e;
-    r.reset_after = bad, s.slide_noise = bad, t.reset_theta = bad;
+    EstimatorConfig r = e, s = e, t = e, p = e;
+    r.reset_after = bad, s.slide_noise = bad, t.reset_theta = bad, p.encoder_period = bad;
     EXPECT_THROW(r.validate(field), std::invalid_argument);
     EXPECT_THROW(s.validate(field), std::invalid_argument);
     EXPECT_THROW(t.validate(field), std::invalid_argument);
+    EXPECT_THROW(p.validate(field), std::invalid_argument);
   }
+  e.encoder_period = 0.0;
+  EXPECT_THROW(e.validate(field), std::invalid_argument);
+  e.encoder_period = 1e-4;  // below the IMU period: every sample
+  e.validate(field);
 }
 
 }  // namespace

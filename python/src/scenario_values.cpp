@@ -241,6 +241,7 @@ const std::map<std::string, Getter>& getters() {
     t["estimator.vy_noise"] = get([](const Scenario& s) { return s.estimator.vy_noise; });
     t["estimator.pose_noise"] = get([](const Scenario& s) { return s.estimator.pose_noise; });
     t["estimator.encoder_slip"] = get([](const Scenario& s) { return s.estimator.encoder_slip; });
+    t["estimator.encoder_period"] = get([](const Scenario& s) { return s.estimator.encoder_period; });
     t["estimator.wheel_bandwidth"] = get([](const Scenario& s) { return s.estimator.wheel_bandwidth; });
     t["estimator.gate"] = get([](const Scenario& s) { return s.estimator.gate; });
     t["estimator.init_position"] = get([](const Scenario& s) { return s.estimator.init_position; });

@@ -484,6 +484,7 @@ const std::map<std::string, Setter>& key_table() {
     t["estimator.vy_noise"] = num([](Scenario& s) -> double& { return s.estimator.vy_noise; });
     t["estimator.pose_noise"] = num([](Scenario& s) -> double& { return s.estimator.pose_noise; });
     t["estimator.encoder_slip"] = num([](Scenario& s) -> double& { return s.estimator.encoder_slip; });
+    t["estimator.encoder_period"] = num([](Scenario& s) -> double& { return s.estimator.encoder_period; });
     t["estimator.wheel_bandwidth"] = num([](Scenario& s) -> double& { return s.estimator.wheel_bandwidth; });
     t["estimator.gate"] = num([](Scenario& s) -> double& { return s.estimator.gate; });
     t["estimator.init_position"] = num([](Scenario& s) -> double& { return s.estimator.init_position; });

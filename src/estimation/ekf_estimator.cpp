@@ -41,6 +41,7 @@ EkfEstimator::EkfEstimator(const EstimatorConfig& config, const SensorsConfig& s
       enc_(encoders),
       gyro_var_(sensors.gyro_density * sensors.gyro_density / imu_dt),
       slip_(config.encoder_slip),
+      encoder_every_(std::max(1.0, std::round(config.encoder_period / imu_dt))),
       reset_after_(config.reset_after),
       reset_theta_(config.reset_theta),
       reset_velocity_(config.init_velocity),
@@ -57,9 +58,10 @@ EkfEstimator::EkfEstimator(const EstimatorConfig& config, const SensorsConfig& s
 
 void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
   std::optional<EncoderMeasurement> enc;
-  if (counts.t > last_counts_.t) {
-    // Mean wheel speeds over the interval from the count differences; each difference
-    // carries two quantisation errors, variance step^2 / 6.
+  if (++samples_since_counts_ >= encoder_every_ && counts.t > last_counts_.t) {
+    // Mean wheel speeds over the window since the last fused counts (the differences
+    // telescope: no count is lost); each difference carries two quantisation errors,
+    // variance step^2 / 6.
     const double T = counts.t - last_counts_.t, step = 2.0 * std::numbers::pi / enc_.cpr;
     const double wl = (counts.counts[0] - last_counts_.counts[0]) * step / T;
     const double wr = (counts.counts[1] - last_counts_.counts[1]) * step / T;
@@ -72,16 +74,18 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
     m.R(1, 1) = 0.5 * rim_var / (enc_.h * enc_.h) + gyro_var_;
     enc = m;
     last_counts_ = counts;
+    samples_since_counts_ = 0;
   }
   const bool encoders_accepted = fusion_.step(u, imu_dt_, enc);
   if (!encoders_accepted) ++counters_.encoders_gated;
   // Slide mode ends once the encoders have agreed with the estimate for reset_after: the
-  // wheels roll on the ground again.
+  // wheels roll on the ground again. Timed from the first accepted reading, checked at each
+  // reading (a gated one starts it again).
   if (!fusion_.ekf().sliding() || !encoders_accepted) {
     gripping_since_ = -1;
-  } else if (gripping_since_ < 0) {
+  } else if (enc && gripping_since_ < 0) {
     gripping_since_ = fusion_.tick();
-  } else if ((fusion_.tick() - gripping_since_) * imu_dt_ >= reset_after_ - 1e-9) {
+  } else if (enc && (fusion_.tick() - gripping_since_) * imu_dt_ >= reset_after_ - 1e-9) {
     fusion_.end_slide();
     ++counters_.slides_ended;
     gripping_since_ = -1;

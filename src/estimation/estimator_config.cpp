@@ -27,7 +27,8 @@ void EstimatorConfig::validate(const SensorsConfig& sensors) const {
         "estimator.type: \"ekf\" needs real sensors; set sensors.profile = \"lab\" or \"field\"");
   const std::pair<const char*, double> positive[] = {
       {"vx_noise", vx_noise},         {"vy_noise", vy_noise},       {"pose_noise", pose_noise},
-      {"encoder_slip", encoder_slip}, {"init_position", init_position},
+      {"encoder_slip", encoder_slip}, {"encoder_period", encoder_period},
+      {"init_position", init_position},
       {"init_theta", init_theta},     {"init_velocity", init_velocity},
       {"init_encoder_scale", init_encoder_scale}, {"wheel_bandwidth", wheel_bandwidth},
       {"reset_theta", reset_theta}};

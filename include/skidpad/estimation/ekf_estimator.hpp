@@ -65,6 +65,8 @@ class EkfEstimator {
   const EncoderGeometry enc_;
   const double gyro_var_;  // white-noise variance of one gyro sample [rad^2/s^2]
   const double slip_;      // [m/s]
+  const double encoder_every_;  // IMU samples per encoder reading fused (whole, >= 1)
+  long long samples_since_counts_ = 0;  // IMU samples since the last fused counts
   const double reset_after_, reset_theta_, reset_velocity_;  // [s], [rad], [m/s]
   const double slide_noise_;    // [m/s^2/sqrt(Hz)]
   long long gated_since_ = -1;  // sampling tick of the first fix gated since one was used

@@ -27,6 +27,9 @@ struct EstimatorConfig {
   double vy_noise = 0.005;      // on v_y beyond the accelerometer's white noise [m/s^2/sqrt(Hz)]
   double pose_noise = 0.002;    // on the position of M [m/sqrt(s)]
   double encoder_slip = 0.01;   // rim speed minus ground speed, one sigma [m/s]
+  // The encoders' count differences are fused once per encoder_period [s] (rounded to whole
+  // IMU periods, at least one), over the whole window since the last fused counts.
+  double encoder_period = 0.01;
   double wheel_bandwidth = 60.0;  // the torque map's wheel-speed observers [rad/s]
   double gate = 0.9999;         // Mahalanobis gate: chi-square probability, in (0, 1)
   double init_position = 0.01;  // initial one-sigma of the estimate: position [m]
