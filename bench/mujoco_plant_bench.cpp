@@ -124,12 +124,19 @@ Scenario circle(const char* type) {
 }
 
 // The closed loop with the law given as "controller.type=..." (twisting: the paper's).
+[[gnu::noinline]] void circle_loop(const Scenario& s) {
+  RunResult r = simulate(s);
+  benchmark::DoNotOptimize(r.log.rows());
+}
+
+[[gnu::noinline]] void replay_loop(bench::RunReplay& replay, mjData* d) {
+  replay.replay(d, false);
+  benchmark::DoNotOptimize(d->qpos[0]);
+}
+
 void circle_run(benchmark::State& state, const char* type) {
   const Scenario s = circle(type);
-  for (auto _ : state) {
-    RunResult r = simulate(s);
-    benchmark::DoNotOptimize(r.log.rows());
-  }
+  for (auto _ : state) circle_loop(s);
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
@@ -142,10 +149,7 @@ void BM_MujocoCircleRunCascadeTraction(benchmark::State& state) {
 void BM_ReplayCircleRun(benchmark::State& state) {
   bench::RunReplay replay(circle("controller.type=\"twisting\""));
   DataPtr d = make_data(replay.model());
-  for (auto _ : state) {
-    replay.replay(d.get(), false);
-    benchmark::DoNotOptimize(d->qpos[0]);
-  }
+  for (auto _ : state) replay_loop(replay, d.get());
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
@@ -156,8 +160,22 @@ BENCHMARK(BM_ReplayPlantAdvance)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0
 BENCHMARK(BM_BareMjStep)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 BENCHMARK(BM_ReplayCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2);
 
-// One timed loop, once: `bare` (BM_BareMjStep's) or a profile's (BM_PlantAdvance's).
+// One timed loop, once: `bare` (BM_BareMjStep's), a profile's (BM_PlantAdvance's), `circle`
+// (BM_MujocoCircleRun's, after a first run that caches the rest) or `replay-circle`
+// (BM_ReplayCircleRun's).
 int run_once(const std::string& which) {
+  if (which == "circle") {
+    const Scenario s = circle("controller.type=\"twisting\"");
+    simulate(s);
+    circle_loop(s);
+    return 0;
+  }
+  if (which == "replay-circle") {
+    bench::RunReplay replay(circle("controller.type=\"twisting\""));
+    DataPtr d = make_data(replay.model());
+    replay_loop(replay, d.get());
+    return 0;
+  }
   if (which == "bare") {
     const Bare bare;
     bare.reset();
@@ -173,7 +191,7 @@ int run_once(const std::string& which) {
 }  // namespace
 }  // namespace skidpad
 
-// `mujoco_plant_bench --loop=bare|oracle|lab|field` runs that loop once; its instruction count,
+// `mujoco_plant_bench --loop=bare|oracle|lab|field|circle|replay-circle` runs that loop once; its instruction count,
 // which the machine's load does not move, is the "summary:" line of the callgrind.out.* of
 // `valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*_loop*' <this> --loop=lab`.
 int main(int argc, char** argv) {

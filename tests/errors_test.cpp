@@ -121,6 +121,11 @@ TEST(Frames, WrapAngleIntoHalfOpenInterval) {
     EXPECT_LE(w, std::numbers::pi);
     EXPECT_NEAR(std::remainder(w - a, 2 * std::numbers::pi), 0.0, 1e-12);
   }
+  // Inside (-pi, pi) the angle itself, bit for bit what std::remainder gives there.
+  const double below_pi = std::nextafter(std::numbers::pi, 0.0);
+  for (const double a : {below_pi, -below_pi, 1e-300, -0.0, 0.0, 3.0, -3.1})
+    EXPECT_EQ(wrap_angle(a), std::remainder(a, 2 * std::numbers::pi)) << a;
+  EXPECT_TRUE(std::signbit(wrap_angle(-0.0)));
   // e_l and e_t: theta = 0 drives along +y, lateral axis to the right.
   EXPECT_NEAR((e_l(0.0) - Eigen::Vector2d(0, 1)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((e_t(0.0) - Eigen::Vector2d(1, 0)).norm(), 0.0, 1e-15);

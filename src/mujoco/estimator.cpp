@@ -37,6 +37,9 @@ int sensor_adr(const mjModel* m, const std::string& file, const char* name, mjtS
 
 Eigen::Quaterniond quat(const Eigen::Vector4d& q) { return {q[0], q[1], q[2], q[3]}; }
 
+// A framequat reading (w, x, y, z) as a rotation matrix.
+Eigen::Matrix3d rotation(const Eigen::Vector4d& q) { return quat(q).normalized().toRotationMatrix(); }
+
 }  // namespace
 
 SensorLayout SensorLayout::find(const mjModel* m, const std::string& file,
@@ -64,8 +67,12 @@ SensorReading read_sensors(const SensorLayout& layout, const mjData* d) {
   return r;
 }
 
+double sensed_heading(const Eigen::Vector4d& q_WM, double theta_near) {
+  return heading(rotation(q_WM).col(1), theta_near);
+}
+
 BodyState body_state(const SensorReading& reading, double l, double theta_near) {
-  const Eigen::Matrix3d R_WB = quat(reading.q_WM).normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_WB = rotation(reading.q_WM);
   BodyState b;
   b.p_WM = reading.p_WM.head<2>();
   b.theta = heading(R_WB.col(1), theta_near);  // column 1: the body's forward axis, world

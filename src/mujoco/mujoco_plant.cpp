@@ -30,6 +30,12 @@ constexpr int fatal_warnings[] = {mjWARN_INERTIA, mjWARN_CONTACTFULL, mjWARN_CNS
 Eigen::Quaterniond quat(const mjtNum* q) { return {q[0], q[1], q[2], q[3]}; }
 Eigen::Vector3d vec(const mjtNum* v) { return {v[0], v[1], v[2]}; }
 
+// The orientation (w, x, y, z) of `site` in the world, its body's being q_WB.
+Eigen::Vector4d site_orientation(const mjModel* m, int site, const Eigen::Quaterniond& q_WB) {
+  const Eigen::Quaterniond q = q_WB * quat(m->site_quat + 4 * site);
+  return {q.w(), q.x(), q.y(), q.z()};
+}
+
 // The torques the wheel observers (sensor_suite.hpp) take as input [N m], given the applied
 // ones, the estimate s and the observers' speeds omega [rad/s], which resolve omega_res
 // [rad/s]. A gripping wheel follows the body: the torque that gives it the wheel acceleration
@@ -223,6 +229,7 @@ void MujocoPlant::place(const BodyState& initial) {
   theta_truth_ = initial.theta;
   apply_friction_map();
   mj_step1(m, d);
+  truth_ = true_state(theta_truth_);
 }
 
 namespace {
@@ -336,8 +343,12 @@ Eigen::Vector3d MujocoPlant::wheel_centre(int side) const {
 
 void MujocoPlant::apply_friction_map() {
   for (int side = 0; side < 2; ++side) {
-    const Eigen::Vector3d c = wheel_centre(side);  // contact point is below it [m]
-    mu_[side] = config_.mu_at(c.x(), c.y());
+    if (config_.patches.empty()) {  // mujoco.mu everywhere
+      mu_[side] = config_.mu;
+    } else {
+      const Eigen::Vector3d c = wheel_centre(side);  // contact point is below it [m]
+      mu_[side] = config_.mu_at(c.x(), c.y());
+    }
     m_->geom_friction[3 * el_.wheel_geom[side]] = mu_[side];
   }
 }
@@ -433,7 +444,8 @@ void MujocoPlant::advance(const Command& command, double duration) {
     measured_ = ekf_->sample(duration);
   else
     estimator_.update(read_sensors(el_.sensors, d), duration);
-  theta_truth_ = truth().theta;
+  theta_truth_ = true_heading(theta_truth_);
+  truth_ = true_state(theta_truth_);
 }
 
 void MujocoPlant::add_contact_forces(Eigen::Vector3d (&sum)[2]) const {
@@ -448,7 +460,12 @@ void MujocoPlant::add_contact_forces(Eigen::Vector3d (&sum)[2]) const {
   }
 }
 
-BodyState MujocoPlant::truth() const {
+double MujocoPlant::true_heading(double theta_near) const {
+  const Eigen::Quaterniond q_WB = quat(d_->qpos + el_.qpos + 3).normalized();
+  return sensed_heading(site_orientation(m_.get(), el_.site_M, q_WB), theta_near);
+}
+
+BodyState MujocoPlant::true_state(double theta_near) const {
   const mjModel* m = m_.get();
   const mjData* d = d_.get();
   const int qa = el_.qpos, va = el_.dof;
@@ -461,11 +478,10 @@ BodyState MujocoPlant::truth() const {
 
   SensorReading exact;  // what ideal sensors would read, from qpos and qvel
   exact.p_WM = vec(d->qpos + qa) + R_WB * vec(m->site_pos + 3 * el_.site_M);
-  const Eigen::Quaterniond q_WM = q_WB * quat(m->site_quat + 4 * el_.site_M);
-  exact.q_WM = {q_WM.w(), q_WM.x(), q_WM.y(), q_WM.z()};
+  exact.q_WM = site_orientation(m, el_.site_M, q_WB);
   exact.v_N_B = (q_WB * q_BN).toRotationMatrix().transpose() * v_WN;
   exact.w_B = q_BN.toRotationMatrix().transpose() * w_B;
-  BodyState b = body_state(exact, l_, theta_truth_);
+  BodyState b = body_state(exact, l_, theta_near);
 
   // Accelerations of the last physics step: qacc holds the free joint's linear acceleration
   // (world) and angular acceleration (body); dv_y/dt = a_N . e_l - yaw rate * v_x.

@@ -15,6 +15,7 @@ inline Eigen::Vector2d e_t(double theta) { return {std::cos(theta), std::sin(the
 // Wraps an angle to (-pi, pi] [rad].
 inline double wrap_angle(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
+  if (std::abs(a) < std::numbers::pi) return a;  // remainder's value here, without its cost
   double w = std::remainder(a, two_pi);  // in [-pi, pi]
   if (w <= -std::numbers::pi) w += two_pi;
   return w;

@@ -49,6 +49,8 @@ SensorReading read_sensors(const SensorLayout& layout, const mjData* d);
 // Pose and velocities (no accelerations) from a reading; l scales v_theta [m]. The heading
 // is unwrapped to lie within pi of theta_near [rad].
 BodyState body_state(const SensorReading& reading, double l, double theta_near);
+// body_state's heading alone, from a reading's q_WM [rad].
+double sensed_heading(const Eigen::Vector4d& q_WM, double theta_near);
 
 class Estimator {
  public:

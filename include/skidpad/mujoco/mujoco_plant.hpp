@@ -51,8 +51,9 @@ class MujocoPlant final : public Plant {
 
   double time() const override { return static_cast<double>(steps_) * m_->opt.timestep; }
   BodyState measure() const override { return ekf_ ? measured_ : estimator_.state(); }
-  // From qpos, qvel; a_y, a_theta from qacc of the last physics step.
-  BodyState truth() const override;
+  // From qpos, qvel; a_y, a_theta from qacc of the last physics step (computed once per
+  // advance).
+  BodyState truth() const override { return truth_; }
   // Throws PlantDiverged on a MuJoCo error or a warning after which the simulation is wrong
   // (bad qpos, qvel or qacc; contact or constraint buffer full; singular inertia).
   void advance(const Command& command, double duration) override;
@@ -115,6 +116,10 @@ class MujocoPlant final : public Plant {
   // Adds each wheel's contact force (world frame [N]) of the last mj_step2 to sum[side].
   void add_contact_forces(Eigen::Vector3d (&sum)[2]) const;
   Eigen::Vector3d wheel_centre(int side) const;  // world [m], side 0 left, 1 right
+  // The true state from qpos, qvel and qacc, its heading unwrapped to lie within pi of
+  // theta_near [rad]; true_heading is its heading alone.
+  BodyState true_state(double theta_near) const;
+  double true_heading(double theta_near) const;
 
   const MujocoConfig config_;
   const double l_;            // [m]
@@ -135,6 +140,7 @@ class MujocoPlant final : public Plant {
   Eigen::Vector3d contact_force_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   int fatal_warning_count_ = 0;  // of MuJoCo's warnings that end a run, so far
   double theta_truth_ = 0.0;  // last true heading, to unwrap the next [rad]
+  BodyState truth_;           // true_state(theta_truth_) after the last advance
   std::optional<SlipController> slip_;  // [mujoco.traction], when on
   // The finest wheel speed the torque map's omega resolves [rad/s]: 0 with the oracle's
   // sensors, the observers' speed_resolution (wheel_observer.hpp) on encoders.
