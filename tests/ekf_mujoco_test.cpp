@@ -73,9 +73,9 @@ TEST(EkfOnMujoco, FieldAndLabTrackThePaperCircle) {
 // rim speeds minus the EKF's ground speed. Before the observers (1 ms count differences,
 // steps of 0.54 m/s at the rim) the tight circle was lost (RMS 4.6 m; oracle 0.40 mm).
 // The observers take the torque that makes a gripping wheel follow the body, the applied one
-// once the seen slip leaves half the band. Measured: tight circle 5.7 mm (traction off 5.7),
-// paper circle 5.3 mm, ice patch max ~7 cm (without traction the field robot loses it: 4.6 m);
-// at mu 0.4 field 5.7 mm, lab 0.57 mm.
+// once the seen slip leaves half the band. Measured: tight circle 4.3 mm (traction off 4.4),
+// paper circle 4.2 mm, ice patch max 8.7 cm (without traction the field robot loses it: 5.0 m,
+// tipped over); at mu 0.4 field 4.4 mm, lab 0.57 mm.
 TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
   const std::string cascade = "controller.type=\"cascade\"", field = "sensors.profile=\"field\"";
   const Outcome tight = run(scenario("tight-circle", {cascade, field}));
@@ -108,9 +108,9 @@ TEST(EkfOnMujoco, CascadeWithTractionOnFieldSensors) {
 // heading error, the same at 1.05 mu* as at 0.8 (physics; README). Near mu* therefore means
 // just below it: at 0.31 (0.95 mu*) the tyres saturate and the robot slides, a slip encoders
 // and a gyro cannot see, and the dead-reckoned estimate drifts metres (measured: largest drift
-// 3.1 m against 0.087 m at 0.8). Asserted: several times larger (5x); the runs lose the path
-// (below mu* no controller holds it; at 0.8 the drift leaves the 5 cm ball), so their status
-// is not asserted. Then fixes lost for 10 s at 1.05 mu* (0.34): once they are back, the
+// 2.4 m against 0.049 m at 0.8). Asserted: several times larger (5x); the runs lose the path
+// (below mu* no controller holds it; at 0.8 the drift comes near the 5 cm ball), so their
+// status is not asserted. Then fixes lost for 10 s at 1.05 mu* (0.34): once they are back, the
 // estimation error returns within 3 sigma and stays.
 TEST(EkfOnMujoco, DeadReckoningDriftsBelowTheLimitAndFixesBringItBack) {
   auto largest_drift = [](const char* mu) {
@@ -142,7 +142,7 @@ TEST(EkfOnMujoco, DeadReckoningDriftsBelowTheLimitAndFixesBringItBack) {
 }
 
 // Below mu* (0.315, 0.97 mu*: inside the drift regime; at 0.31 even the oracle's robot tips
-// over) fixes lost 3-10 s while the robot slides: the dead-reckoned estimate is 1.5 m off when
+// over) fixes lost 3-10 s while the robot slides: the dead-reckoned estimate is 1.2 m off when
 // they come back, every fix fails the gate, and without a gate reset (estimator.reset_after =
 // 0, the filter before it) it never comes back (its covariance says it is right). With it,
 // after 1 s of gated fixes the position restarts from the fix, the filter takes the tyres to

@@ -55,7 +55,7 @@ TEST_F(SensorsCli, EkfRunLogsEstimateAndMetrics) {
 
 // The friction study with real sensors: mu* of twisting and of cascade (traction on) on the
 // tight circle with the field sensors and the EKF within 5% of the oracle's (a sweep varies
-// sensors.* keys like any other). Measured: twisting +1.0%, cascade +0% (seeds 1-8: <= +1%;
+// sensors.* keys like any other). Measured: twisting +1.0%, cascade +1.0% (seeds 1-8: <= +1.9%;
 // +7.6% for seed 1 before the traction band had the encoders' resolution as its floor).
 TEST_F(SensorsCli, CriticalFrictionWithFieldSensorsIsTheOraclesWithinFivePercent) {
   auto mu_star = [&](const std::string& sets, const char* out) {
