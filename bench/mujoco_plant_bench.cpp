@@ -63,6 +63,11 @@ BodyState start() {
   for (int i = 0; i < steps; ++i) mj_step(m, d);
 }
 
+[[gnu::noinline]] void replay_loop(bench::RunReplay& replay, mjData* d) {
+  replay.replay(d, false);
+  benchmark::DoNotOptimize(d->qpos[0]);
+}
+
 // The plant with the oracle's ideal sensors (0), or the lab (1) or field (2) sensors and the
 // EKF: the difference to the oracle's time is what the sensors and the EKF cost.
 void BM_PlantAdvance(benchmark::State& state) {
@@ -84,10 +89,7 @@ void BM_ReplayPlantAdvance(benchmark::State& state) {
   std::vector<double> extra;
   bench::RunReplay replay(plant, [&] { plant_loop(plant, extra); });
   DataPtr d = make_data(replay.model());
-  for (auto _ : state) {
-    replay.replay(d.get(), false);
-    benchmark::DoNotOptimize(d->qpos[0]);
-  }
+  for (auto _ : state) replay_loop(replay, d.get());
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
@@ -129,11 +131,6 @@ Scenario circle(const char* type) {
   benchmark::DoNotOptimize(r.log.rows());
 }
 
-[[gnu::noinline]] void replay_loop(bench::RunReplay& replay, mjData* d) {
-  replay.replay(d, false);
-  benchmark::DoNotOptimize(d->qpos[0]);
-}
-
 void circle_run(benchmark::State& state, const char* type) {
   const Scenario s = circle(type);
   for (auto _ : state) circle_loop(s);
@@ -162,7 +159,7 @@ BENCHMARK(BM_ReplayCircleRun)->Unit(benchmark::kMillisecond)->MinWarmUpTime(0.2)
 
 // One timed loop, once: `bare` (BM_BareMjStep's), a profile's (BM_PlantAdvance's), `circle`
 // (BM_MujocoCircleRun's, after a first run that caches the rest) or `replay-circle`
-// (BM_ReplayCircleRun's).
+// (BM_ReplayCircleRun's) or `replay-oracle` (BM_ReplayPlantAdvance's).
 int run_once(const std::string& which) {
   if (which == "circle") {
     const Scenario s = circle("controller.type=\"twisting\"");
@@ -172,6 +169,14 @@ int run_once(const std::string& which) {
   }
   if (which == "replay-circle") {
     bench::RunReplay replay(circle("controller.type=\"twisting\""));
+    DataPtr d = make_data(replay.model());
+    replay_loop(replay, d.get());
+    return 0;
+  }
+  if (which == "replay-oracle") {
+    MujocoPlant plant(config(), RobotParams{}, start(), te);
+    std::vector<double> extra;
+    bench::RunReplay replay(plant, [&] { plant_loop(plant, extra); });
     DataPtr d = make_data(replay.model());
     replay_loop(replay, d.get());
     return 0;
@@ -191,9 +196,11 @@ int run_once(const std::string& which) {
 }  // namespace
 }  // namespace skidpad
 
-// `mujoco_plant_bench --loop=bare|oracle|lab|field|circle|replay-circle` runs that loop once; its instruction count,
-// which the machine's load does not move, is the "summary:" line of the callgrind.out.* of
-// `valgrind --tool=callgrind --collect-atstart=no --toggle-collect='*_loop*' <this> --loop=lab`.
+// `mujoco_plant_bench --loop=bare|oracle|lab|field|circle|replay-circle|replay-oracle` runs
+// that loop once; its instruction count, which the machine's load does not move, is the
+// "summary:" line of the callgrind.out.* of `valgrind --tool=callgrind --collect-atstart=no
+// --toggle-collect='*_loop*' <this> --loop=lab` (for replay-oracle, whose recording runs
+// plant_loop, --toggle-collect='*replay_loop*').
 int main(int argc, char** argv) {
   const std::string_view loop = "--loop=";
   if (argc == 2 && std::string_view(argv[1]).starts_with(loop)) try {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 namespace skidpad {
@@ -82,6 +83,33 @@ TEST(FrictionMap, DiscByDistance) {
   p.x = -1.0, p.y = 1.0, p.radius = 2.0;
   EXPECT_TRUE(p.contains(-1.0 + 1.4, 1.0 + 1.4));
   EXPECT_FALSE(p.contains(-1.0 + 1.5, 1.0 + 1.5));
+}
+
+// contains() is the distance test (disc) or the test in the patch's axes (rectangle, split),
+// its quick rejection of far points included: the same answer at every point, near the
+// boundary and near where the quick rejection starts.
+TEST(FrictionMap, ContainsIsTheGeometricTestEverywhere) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), size(0.05, 5.0);
+  for (int n = 0; n < 200; ++n) {
+    FrictionPatch p;
+    const PatchShape shapes[] = {PatchShape::disc, PatchShape::rectangle, PatchShape::split};
+    p.shape = shapes[n % 3];
+    p.x = 10.0 * unit(rng), p.y = 10.0 * unit(rng), p.theta = 4.0 * unit(rng);
+    p.length = size(rng), p.width = size(rng), p.radius = size(rng);
+    const double reach = p.shape == PatchShape::disc ? p.radius : p.length + p.width;  // [m]
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    for (int k = 0; k < 500; ++k) {
+      // Points up to 1.5 reach away along x and y, so some lie beyond the quick rejection.
+      const double px = p.x + 1.5 * reach * unit(rng), py = p.y + 1.5 * reach * unit(rng);
+      const double dx = px - p.x, dy = py - p.y;
+      const bool inside = p.shape == PatchShape::disc
+                              ? std::hypot(dx, dy) <= p.radius
+                              : std::abs(-s * dx + c * dy) <= 0.5 * p.length &&
+                                    std::abs(c * dx + s * dy) <= 0.5 * p.width;
+      ASSERT_EQ(p.contains(px, py), inside) << n << " " << px << " " << py;
+    }
+  }
 }
 
 TEST(FrictionMap, SplitPatchLeftHalfHasMuRightHalfMuRight) {

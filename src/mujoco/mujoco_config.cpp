@@ -1,5 +1,6 @@
 #include "skidpad/mujoco/mujoco_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -33,7 +34,11 @@ void FrictionPatch::validate(const std::string& key) const {
 }
 
 bool FrictionPatch::contains(double px, double py) const {
-  if (shape == PatchShape::disc) return std::hypot(px - x, py - y) <= radius;
+  // Far outside along x or y: out, as the tests below would say (hypot is at least either
+  // leg; a rectangle lies within half its diagonal of its centre, < length + width), cheaply.
+  const double far = std::max(std::abs(px - x), std::abs(py - y));  // [m]
+  if (shape == PatchShape::disc) return far <= radius && std::hypot(px - x, py - y) <= radius;
+  if (far > length + width) return false;
   const auto [t, l] = local(*this, px, py);
   return std::abs(l) <= 0.5 * length && std::abs(t) <= 0.5 * width;
 }
