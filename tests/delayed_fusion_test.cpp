@@ -37,21 +37,30 @@ Inputs inputs(int n) {
   return in;
 }
 
-// Two filters on the same n inputs: `apply` acts on the first at fix.tick, on the second
-// `delay` steps later.
+// When a late fix is applied: after the step of its arrival tick, or before it (the step is
+// then made from the fix's posterior instead of re-propagated).
+enum class Arrival { after_step, before_step };
+
+// Two filters on the same n inputs: `apply` acts on the first at fix.tick, on the second at
+// tick fix.tick + delay, before or after that tick's step.
 template <class Apply>
-std::pair<DelayedFusion, DelayedFusion> on_time_and_late(const Inputs& in, const FixMeasurement& fix,
-                                                         int delay, Apply apply) {
+std::pair<DelayedFusion, DelayedFusion> on_time_and_late(const Inputs& in,
+                                                         const FixMeasurement& fix, int delay,
+                                                         Arrival arrival, Apply apply) {
   DelayedFusion on_time(filter(), 16), late(filter(), 16);
   for (std::size_t k = 0; k < in.u.size(); ++k) {
+    const bool due = late.tick() + 1 == fix.tick + delay;
+    if (due && arrival == Arrival::before_step) apply(late);
     on_time.step(in.u[k], 5e-3, in.enc[k]);
     late.step(in.u[k], 5e-3, in.enc[k]);
     if (on_time.tick() == fix.tick) apply(on_time);
-    if (late.tick() == fix.tick + delay) apply(late);
+    if (due && arrival == Arrival::after_step) apply(late);
   }
   return {on_time, late};
 }
 
+// The same operations in the same order: equal to the bit, whenever the fix arrives (the next
+// tick, before its step, has nothing to re-propagate).
 TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
   const int n = 40;
   const Inputs in = inputs(n);
@@ -59,10 +68,14 @@ TEST(DelayedFusion, LateFixEqualsFixAtItsSamplingTime) {
   fix.tick = 20;
   fix.p = {0.03, -0.08};  // near the site (M moved ~0.1 m along +y; the site is 0.2 m behind)
   fix.sigma = 0.02;
-  const auto [on_time, late] =
-      on_time_and_late(in, fix, 8, [&](DelayedFusion& f) { EXPECT_EQ(f.fuse(fix), FixOutcome::fused); });
-  EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
-  EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);
+  const auto fuse = [&](DelayedFusion& f) { EXPECT_EQ(f.fuse(fix), FixOutcome::fused); };
+  for (Arrival arrival : {Arrival::after_step, Arrival::before_step})
+    for (int delay : {1, 2, 8, 15}) {
+      const auto [on_time, late] = on_time_and_late(in, fix, delay, arrival, fuse);
+      EXPECT_EQ(on_time.ekf().x(), late.ekf().x()) << delay;
+      EXPECT_EQ(on_time.ekf().P(), late.ekf().P()) << delay;
+    }
+  const DelayedFusion late = on_time_and_late(in, fix, 8, Arrival::before_step, fuse).second;
   // And it changed the estimate against a filter without the fix.
   DelayedFusion none(filter(), 16);
   for (int k = 0; k < n; ++k) none.step(in.u[k], 5e-3, in.enc[k]);
@@ -78,13 +91,19 @@ TEST(DelayedFusion, LateResetEqualsResetAtItsSamplingTime) {
   fix.tick = 20;
   fix.p = {1.5, -2.0};  // metres off: a fix the gate rejects
   fix.sigma = 0.02;
-  auto [on_time, late] = on_time_and_late(in, fix, 8, [&](DelayedFusion& f) {
+  const auto reset = [&](DelayedFusion& f) {
     EXPECT_EQ(f.fuse(fix), FixOutcome::gated);
     EXPECT_TRUE(f.reset(fix, 0.05, 0.05, 1.0));
-  });
+  };
+  for (Arrival arrival : {Arrival::after_step, Arrival::before_step}) {
+    const auto [on_time, late] = on_time_and_late(in, fix, 3, arrival, reset);
+    EXPECT_EQ(on_time.ekf().x(), late.ekf().x());
+    EXPECT_EQ(on_time.ekf().P(), late.ekf().P());
+  }
+  auto [on_time, late] = on_time_and_late(in, fix, 8, Arrival::after_step, reset);
   EXPECT_TRUE(late.ekf().sliding());
-  EXPECT_LT((on_time.ekf().x() - late.ekf().x()).norm(), 1e-12);
-  EXPECT_LT((on_time.ekf().P() - late.ekf().P()).norm(), 1e-14);
+  EXPECT_EQ(on_time.ekf().x(), late.ekf().x());
+  EXPECT_EQ(on_time.ekf().P(), late.ekf().P());
   EXPECT_GT(late.ekf().x().head<2>().norm(), 1.0);  // it moved to the fix
   FixMeasurement old = fix;
   old.tick = n - 16;

@@ -76,12 +76,23 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
     last_counts_ = counts;
     samples_since_counts_ = 0;
   }
-  const bool encoders_accepted = fusion_.step(u, imu_dt_, enc);
+  // The fixes due at this sample arrived before it: fused first, the step is then made once,
+  // from their posterior (the same operations as making it, then re-propagating it). The
+  // encoders' gate is counted as decided before the fixes. In slide mode the fixes come after
+  // the step: its gripping check may end the slide, and they are re-propagated without it.
+  const bool sliding = fusion_.ekf().sliding();
+  const long long next = fusion_.tick() + 1;
+  const bool early = !sliding && !pending_.empty() && pending_.front().first <= next;
+  const bool accepted_before =
+      !early || !enc || fusion_.ekf().encoders_pass_next(enc->z, enc->R, u, imu_dt_);
+  if (early) deliver(next);
+  const bool accepted = fusion_.step(u, imu_dt_, enc);
+  const bool encoders_accepted = early ? accepted_before : accepted;
   if (!encoders_accepted) ++counters_.encoders_gated;
   // Slide mode ends once the encoders have agreed with the estimate for reset_after: the
   // wheels roll on the ground again. Timed from the first accepted reading, checked at each
   // reading (a gated one starts it again).
-  if (!fusion_.ekf().sliding() || !encoders_accepted) {
+  if (!sliding || !encoders_accepted) {
     gripping_since_ = -1;
   } else if (enc && gripping_since_ < 0) {
     gripping_since_ = fusion_.tick();
@@ -91,7 +102,7 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
     gripping_since_ = -1;
   }
   gyro_z_ = u.gyro_z;
-  deliver();
+  if (!early) deliver(next);
   const EkfState& x = fusion_.ekf().x();
   const double omega = u.gyro_z - x[5];
   sum_a_y_ += u.accel_y - x[6] - omega * x[3];
@@ -103,11 +114,11 @@ void EkfEstimator::on_fix(FixMeasurement fix, double latency) {
   fix.tick = fusion_.tick();
   const long long delay = static_cast<long long>(std::ceil(latency / imu_dt_ - 1e-9));
   pending_.emplace_back(fix.tick + delay, fix);
-  deliver();
+  deliver(fusion_.tick());
 }
 
-void EkfEstimator::deliver() {
-  while (!pending_.empty() && pending_.front().first <= fusion_.tick()) {
+void EkfEstimator::deliver(long long by) {
+  while (!pending_.empty() && pending_.front().first <= by) {
     const FixMeasurement& fix = pending_.front().second;
     switch (fusion_.fuse(fix)) {
       case FixOutcome::fused:

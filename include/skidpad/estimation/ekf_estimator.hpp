@@ -45,7 +45,7 @@ class EkfEstimator {
   // One IMU sample (a filter step) with the encoders' latest counts.
   void on_imu(const ImuInput& u, const EncoderCounts& counts);
   // A fix sampled at the latest IMU sample (fix.tick is set here), delivered `latency` [s]
-  // later: at the first IMU sample at or after it.
+  // later: at the first IMU sample at or after it, before that sample's step.
   void on_fix(FixMeasurement fix, double latency);
 
   // Called once per controller period te [s]: the state the controller sees now.
@@ -58,7 +58,7 @@ class EkfEstimator {
   const FusionCounters& counters() const { return counters_; }
 
  private:
-  void deliver();
+  void deliver(long long by);  // the pending fixes due by tick `by`
 
   const double imu_dt_;  // [s]
   const double l_;       // [m]
