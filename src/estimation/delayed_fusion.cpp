@@ -5,10 +5,7 @@
 namespace skidpad {
 
 DelayedFusion::DelayedFusion(const PlanarEkf& ekf, std::size_t capacity)
-    : ekf_(ekf), history_(std::max<std::size_t>(capacity, 1)) {
-  Step& s = at(0);
-  s.tick = 0, s.x = ekf_.x(), s.P = ekf_.P();
-}
+    : ekf_(ekf), history_(std::max<std::size_t>(capacity, 1)) {}
 
 bool DelayedFusion::step(const ImuInput& u, double dt,
                          const std::optional<EncoderMeasurement>& enc) {
@@ -17,12 +14,17 @@ bool DelayedFusion::step(const ImuInput& u, double dt,
   ++tick_;
   oldest_ = std::max<long long>(oldest_, tick_ - static_cast<long long>(history_.size()) + 1);
   Step& s = at(tick_);
-  s.tick = tick_, s.u = u, s.dt = dt, s.enc = enc, s.x = ekf_.x(), s.P = ekf_.P();
+  s.tick = tick_, s.u = u, s.dt = dt, s.enc = enc, s.kept = false;
   return accepted;
 }
 
+void DelayedFusion::keep() {
+  Step& s = at(tick_);
+  s.tick = tick_, s.kept = true, s.x = ekf_.x(), s.P = ekf_.P();
+}
+
 FixOutcome DelayedFusion::fuse(const FixMeasurement& fix) {
-  if (fix.tick < oldest_ || fix.tick > tick_) return FixOutcome::too_old;
+  if (!held(fix.tick)) return FixOutcome::too_old;
   const Step& base = at(fix.tick);
   const EkfState x_now = ekf_.x();
   const EkfCov P_now = ekf_.P();
@@ -37,7 +39,7 @@ FixOutcome DelayedFusion::fuse(const FixMeasurement& fix) {
 
 bool DelayedFusion::reset(const FixMeasurement& fix, double theta_sigma, double v_sigma,
                           double slide_noise) {
-  if (fix.tick < oldest_ || fix.tick > tick_) return false;
+  if (!held(fix.tick)) return false;
   const Step& base = at(fix.tick);
   ekf_.set(base.x, base.P);
   ekf_.reset_to_fix(fix.p, fix.sigma, fix.heading, fix.heading_sigma, theta_sigma, v_sigma);
@@ -52,7 +54,7 @@ void DelayedFusion::propagate_from(long long tick) {
     Step& s = at(k);
     ekf_.predict(s.u, s.dt);
     if (s.enc) ekf_.update_encoders(s.enc->z, s.enc->R, s.u);
-    s.x = ekf_.x(), s.P = ekf_.P();
+    if (s.kept) s.x = ekf_.x(), s.P = ekf_.P();
   }
 }
 

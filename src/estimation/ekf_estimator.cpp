@@ -112,6 +112,7 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
 
 void EkfEstimator::on_fix(FixMeasurement fix, double latency) {
   fix.tick = fusion_.tick();
+  fusion_.keep();
   const long long delay = static_cast<long long>(std::ceil(latency / imu_dt_ - 1e-9));
   pending_.emplace_back(fix.tick + delay, fix);
   deliver(fusion_.tick());

@@ -1,8 +1,9 @@
 #pragma once
-// Fusion of late measurements: the EKF keeps a short history of its steps (inputs,
-// measurements, posteriors); a position fix sampled at an earlier step is applied to that
-// step's posterior and the steps since are re-propagated with their own inputs and encoder
-// measurements. The result equals processing the fix at its sampling time.
+// Fusion of late measurements: the EKF keeps a short history of its steps (inputs and
+// measurements, and the posteriors of the steps a fix was sampled at); a position fix sampled
+// at an earlier step is applied to that step's posterior and the steps since are
+// re-propagated with their own inputs and encoder measurements. The result equals processing
+// the fix at its sampling time.
 
 #include <cstddef>
 #include <optional>
@@ -35,10 +36,14 @@ class DelayedFusion {
   // One filter step (tick = previous tick + 1): predict over dt with u, then the encoders if
   // any. Returns whether the encoder measurement was accepted (true when none).
   bool step(const ImuInput& u, double dt, const std::optional<EncoderMeasurement>& enc);
-  // A fix sampled at fix.tick <= tick(); re-propagates the steps after it.
+  // A fix was sampled at tick(): keeps this step's posterior (the filter's now) for fuse and
+  // reset, and re-propagations keep it up to date while it is in the history.
+  void keep();
+  // A fix sampled at fix.tick <= tick(), a kept step; re-propagates the steps after it.
+  // too_old: older than the history (or its step not kept).
   FixOutcome fuse(const FixMeasurement& fix);
   // A gate reset (PlanarEkf::reset_to_fix) at the fix's sampling step, re-propagated in
-  // slide mode of density slide_noise (0: none); false when the fix is older than the history.
+  // slide mode of density slide_noise (0: none); false when the fix is too old.
   bool reset(const FixMeasurement& fix, double theta_sigma, double v_sigma, double slide_noise);
   // Leaves slide mode from the next step on.
   void end_slide() { ekf_.set_slide(0.0); }
@@ -52,10 +57,13 @@ class DelayedFusion {
     ImuInput u;
     double dt = 0.0;
     std::optional<EncoderMeasurement> enc;
-    EkfState x;  // posterior after this step
+    bool kept = false;  // x and P hold the posterior after this step
+    EkfState x;
     EkfCov P;
   };
   Step& at(long long tick) { return history_[static_cast<std::size_t>(tick) % history_.size()]; }
+  // Whether the posterior of `tick` is at hand.
+  bool held(long long tick) { return tick >= oldest_ && tick <= tick_ && at(tick).kept; }
   // Stores the filter as the posterior of `tick` and re-propagates the steps after it.
   void propagate_from(long long tick);
 
