@@ -192,42 +192,6 @@ TEST(PlanarEkf, EncodersObserveTheForwardSpeedAndTheGyroBias) {
   EXPECT_NEAR(ekf.x()[4], 0.0, 1e-3);
 }
 
-// A deferred covariance is the eager one to the bit, whenever it is read (property test:
-// random runs of predictions, deferred or not, read at random); save and restore keep what is
-// pending, set drops it.
-TEST(PlanarEkf, DeferredCovarianceEqualsTheEagerOne) {
-  std::mt19937_64 rng(13);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 20; ++trial) {
-    const EkfState x0 = random_state(rng);
-    const EkfCov A = EkfCov::Random();
-    const EkfCov P0 = A * A.transpose() * 1e-4 + EkfCov::Identity() * 1e-6;
-    PlanarEkf eager(model(SkidModel::skid), EkfProcessNoise{}, 0.9999, x0, P0), lazy = eager;
-    for (int k = 0; k < 30; ++k) {
-      const ImuInput in{u(rng), 2.0 * u(rng)};
-      if (k == 10) eager.set_slide(1.0), lazy.set_slide(1.0);  // the mode at each step counts
-      eager.predict(in, 2e-3);
-      lazy.predict(in, 2e-3, u(rng) < 0.6);
-      EXPECT_EQ(lazy.x(), eager.x());
-      if (u(rng) < -0.5) {
-        EXPECT_EQ(lazy.P(), eager.P()) << trial << " " << k;
-      }
-      if (k % 7 == 3) {
-        const Eigen::Vector2d z(eager.x()[4] + 0.01 * u(rng), in.gyro_z - eager.x()[5]);
-        EXPECT_EQ(lazy.update_encoders(z, Eigen::Matrix2d::Identity() * 1e-4, in),
-                  eager.update_encoders(z, Eigen::Matrix2d::Identity() * 1e-4, in));
-      }
-    }
-    const PlanarEkf::Saved saved = lazy.save();
-    lazy.predict({0.1, 0.2}, 2e-3, true);
-    lazy.set(x0, P0);
-    EXPECT_EQ(lazy.P(), P0);  // set dropped the pending prediction
-    lazy.restore(saved);
-    EXPECT_EQ(lazy.x(), eager.x());
-    EXPECT_EQ(lazy.P(), eager.P());
-  }
-}
-
 // The encoders' gate one step ahead decides as predict then update_encoders do, to the bit,
 // at the gate's edge too (property test: random filters in both modes; measurements along a
 // random direction bisected to the last one the step accepts and the first it rejects). Half
@@ -251,13 +215,10 @@ TEST(PlanarEkf, EncoderGateAheadDecidesAsTheStep) {
         const Eigen::Matrix2d R = Eigen::Vector2d(1e-5, 1e-4).asDiagonal();
         PlanarEkf next = ekf;
         next.predict(in, dt);
-        const Eigen::Vector2d z0 =
-            (1.0 + next.x()[7]) * Eigen::Vector2d(next.x()[4], in.gyro_z - next.x()[5]);
+        const Eigen::Vector2d z0 = (1.0 + next.x()[7]) * Eigen::Vector2d(next.x()[4], in.gyro_z - next.x()[5]);
         const Eigen::Vector2d dz(u(rng), u(rng));
         const auto z = [&](double t) { return Eigen::Vector2d(z0 + t * dz); };
-        const auto step_accepts = [&](double t) {
-          return PlanarEkf(next).update_encoders(z(t), R, in);
-        };
+        const auto step_accepts = [&](double t) { return PlanarEkf(next).update_encoders(z(t), R, in); };
         double lo = 0.0, hi = 1.0;
         ASSERT_TRUE(step_accepts(lo));
         while (step_accepts(hi)) hi *= 2.0;
@@ -267,8 +228,7 @@ TEST(PlanarEkf, EncoderGateAheadDecidesAsTheStep) {
         EXPECT_FALSE(ekf.encoders_pass_next(z(hi), R, in, dt)) << trial;
         EXPECT_EQ(ekf.encoders_pass_next(z(0.5 * hi), R, in, dt), step_accepts(0.5 * hi));
         for (double t : {0.0, 0.3 * hi, lo, hi, 3.0 * hi})  // the distance itself, to the bit
-          EXPECT_EQ(ekf.encoder_distance_next(z(t), R, in, dt),
-                    next.encoder_distance(z(t), R, in));
+          EXPECT_EQ(ekf.encoder_distance_next(z(t), R, in, dt), next.encoder_distance(z(t), R, in));
         EXPECT_EQ(ekf.x(), x0);  // the filter is unchanged
         EXPECT_EQ(ekf.P(), P0);
       }

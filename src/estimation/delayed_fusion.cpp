@@ -9,7 +9,7 @@ DelayedFusion::DelayedFusion(const PlanarEkf& ekf, std::size_t capacity)
 
 bool DelayedFusion::step(const ImuInput& u, double dt,
                          const std::optional<EncoderMeasurement>& enc) {
-  ekf_.predict(u, dt, !enc);  // a covariance no update reads now may be replaced by a late fix
+  ekf_.predict(u, dt);
   const bool accepted = !enc || ekf_.update_encoders(enc->z, enc->R, u);
   ++tick_;
   oldest_ = std::max<long long>(oldest_, tick_ - static_cast<long long>(history_.size()) + 1);
@@ -26,10 +26,11 @@ void DelayedFusion::keep() {
 FixOutcome DelayedFusion::fuse(const FixMeasurement& fix) {
   if (!held(fix.tick)) return FixOutcome::too_old;
   const Step& base = at(fix.tick);
-  const PlanarEkf::Saved now = ekf_.save();  // P not brought up to date: a fused fix replaces it
+  const EkfState x_now = ekf_.x();
+  const EkfCov P_now = ekf_.P();
   ekf_.set(base.x, base.P);
   if (!ekf_.update_fix(fix.p, fix.sigma, fix.heading, fix.heading_sigma)) {
-    ekf_.restore(now);
+    ekf_.set(x_now, P_now);
     return FixOutcome::gated;
   }
   propagate_from(fix.tick);
@@ -51,7 +52,7 @@ void DelayedFusion::propagate_from(long long tick) {
   at(tick).x = ekf_.x(), at(tick).P = ekf_.P();
   for (long long k = tick + 1; k <= tick_; ++k) {
     Step& s = at(k);
-    ekf_.predict(s.u, s.dt, !s.enc);
+    ekf_.predict(s.u, s.dt);
     if (s.enc) ekf_.update_encoders(s.enc->z, s.enc->R, s.u);
     if (s.kept) s.x = ekf_.x(), s.P = ekf_.P();
   }

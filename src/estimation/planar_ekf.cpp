@@ -81,7 +81,7 @@ constexpr bool g_rows_as_the_encoders_gate_ahead_reads() {
   }
   return g_pattern.size() == 15;
 }
-static_assert(g_rows_as_the_encoders_gate_ahead_reads());  // and PendingPrediction::G's 15
+static_assert(g_rows_as_the_encoders_gate_ahead_reads());
 
 // The transition and its Jacobian, computed together (they share the skid step).
 struct LinearisedStep {
@@ -161,53 +161,28 @@ PlanarEkf::PlanarEkf(const EkfModel& model, const EkfProcessNoise& q, double gat
       x_(x0),
       P_(P0) {}
 
-void PlanarEkf::predict(const ImuInput& u, double dt, bool defer_covariance) {
+void PlanarEkf::predict(const ImuInput& u, double dt) {
   const LinearisedStep s = linearised_step(sliding() ? slide_model_ : model_, x_, u, dt);
   x_ = s.next;
-  if (n_pending_ == max_pending || (n_pending_ > 0 && !defer_covariance)) settle();
-  if (defer_covariance)
-    pending_[n_pending_++] = {s.G, dt, vx_noise()};
-  else
-    apply({s.G, dt, vx_noise()});
-}
-
-void PlanarEkf::settle() const {
-  for (std::size_t k = 0; k < n_pending_; ++k) apply(pending_[k]);
-  n_pending_ = 0;
-}
-
-// p is a copy: P_'s stores do not alias it.
-[[gnu::always_inline]] inline void PlanarEkf::apply(const PendingPrediction p) const {
-  // P+ = F P F' + Q dt with F = I + G: FP = P + G P, then P+ = FP + FP G', each column by column
+  // P+ = F P F' with F = I + G: FP = P + G P, then P+ = FP + FP G', each column by column
   // (240 multiply-adds; two dense 8 x 8 products take 1024).
   EkfCov FP;
   for (int j = 0; j < ekf_dim; ++j) {
     FP.col(j) = P_.col(j);
     for (std::size_t e = 0; e < g_pattern.size(); ++e)
-      FP(g_pattern[e].row, j) += p.G[e] * P_(g_pattern[e].col, j);
+      FP(g_pattern[e].row, j) += s.G[e] * P_(g_pattern[e].col, j);
   }
   P_ = FP;
 #pragma GCC unroll 15
   for (std::size_t e = 0; e < g_pattern.size(); ++e)
-    P_.col(g_pattern[e].row) += p.G[e] * FP.col(g_pattern[e].col);
-  const std::array<double, ekf_dim> q = process_noise(p.q_vx);
-  for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * p.dt;
+    P_.col(g_pattern[e].row) += s.G[e] * FP.col(g_pattern[e].col);
+  const std::array<double, ekf_dim> q = process_noise();
+  for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * dt;
 }
 
-PlanarEkf::Saved PlanarEkf::save() const {
-  Saved s;
-  s.x_ = x_, s.P_ = P_, s.n_pending_ = n_pending_;
-  std::copy_n(pending_.begin(), n_pending_, s.pending_.begin());
-  return s;
-}
-
-void PlanarEkf::restore(const Saved& s) {
-  x_ = s.x_, P_ = s.P_, n_pending_ = s.n_pending_;
-  std::copy_n(s.pending_.begin(), n_pending_, pending_.begin());
-}
-
-std::array<double, ekf_dim> PlanarEkf::process_noise(double q_vx) const {
-  return {q_.pose, q_.pose, q_.theta, q_vx, q_.v_y, q_.b_g, q_.b_a, q_.k_e};
+std::array<double, ekf_dim> PlanarEkf::process_noise() const {
+  return {q_.pose, q_.pose, q_.theta, sliding() ? slide_noise_ : q_.v_x,
+          q_.v_y,  q_.b_g,  q_.b_a,   q_.k_e};
 }
 
 template <int M, std::size_t N>
@@ -231,7 +206,7 @@ bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N
                        const Eigen::Matrix<double, M, M>& R) {
   using MatMM = Eigen::Matrix<double, M, M>;
   using Mat8M = Eigen::Matrix<double, ekf_dim, M>;
-  const Innovation<M> in = innovation(P(), nu, H, R);
+  const Innovation<M> in = innovation(P_, nu, H, R);
   if (!(in.d2 <= gate_chi2_[M - 1])) return false;
   const Mat8M& PHt = in.PHt;
   // S is M x M (M <= 3) and positive definite: its closed-form inverse is cheaper than a
@@ -264,7 +239,7 @@ bool PlanarEkf::update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d&
 double PlanarEkf::encoder_distance(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
                                    const ImuInput& u) const {
   const auto [nu, H] = encoder_rows(x_, z, u);
-  return innovation(P(), nu, H, R).d2;
+  return innovation(P_, nu, H, R).d2;
 }
 
 double PlanarEkf::encoder_distance_next(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
@@ -273,15 +248,14 @@ double PlanarEkf::encoder_distance_next(const Eigen::Vector2d& z, const Eigen::M
   // (v_y, b_g, k_e), each entry summed in predict's order: FP = P + G P, then FP + FP G'. G's
   // only row among them is v_y's (g_rows_as_the_encoders_gate_ahead_reads).
   const ForwardRow f = forward_row(x_, u, dt);
-  const std::array<double, ekf_dim> q = process_noise(vx_noise());
-  const EkfCov& now = P();
+  const std::array<double, ekf_dim> q = process_noise();
   EkfCov P = EkfCov::Zero();
   for (int i : {VY, BG, KE}) {
-    Eigen::Matrix<double, 1, ekf_dim> FP = now.row(i);
+    Eigen::Matrix<double, 1, ekf_dim> FP = P_.row(i);
     if (i == VY) {
-      FP += f.G[0] * now.row(VX);
-      FP += f.G[1] * now.row(BG);
-      FP += f.G[2] * now.row(BA);
+      FP += f.G[0] * P_.row(VX);
+      FP += f.G[1] * P_.row(BG);
+      FP += f.G[2] * P_.row(BA);
     }
     P(i, BG) = FP[BG], P(i, KE) = FP[KE];
     P(i, VY) = FP[VY];
@@ -313,7 +287,6 @@ void PlanarEkf::reset_to_fix(const Eigen::Vector2d& p, double sigma, double head
                              double heading_sigma, double theta_sigma, double v_sigma) {
   // Heading: the fix's (a new error, uncorrelated), or the filter's with independent noise
   // added up to theta_sigma; velocities the same up to v_sigma.
-  settle();
   auto at_least = [this](int i, double sd) { P_(i, i) = std::max(P_(i, i), sd * sd); };
   if (heading_sigma > 0.0) {
     x_[TH] += wrap_angle(heading - x_[TH]);

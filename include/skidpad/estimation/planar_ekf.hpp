@@ -74,10 +74,7 @@ class PlanarEkf {
   PlanarEkf(const EkfModel& model, const EkfProcessNoise& q, double gate, const EkfState& x0,
             const EkfCov& P0);
 
-  // defer_covariance: P's part is applied when P is next read or updated (the same
-  // operations, later), so that a step whose covariance a late fix replaces (set()) is never
-  // computed.
-  void predict(const ImuInput& u, double dt, bool defer_covariance = false);
+  void predict(const ImuInput& u, double dt);
   // Encoders: z = (v_y [m/s], omega [rad/s]) with covariance R; u is the IMU sample of this
   // step (predicted: (1 + k_e) (v_y, gyro_z - b_g)). Returns false when gated out.
   bool update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R, const ImuInput& u);
@@ -109,33 +106,9 @@ class PlanarEkf {
   bool sliding() const { return slide_noise_ > 0.0; }
 
   const EkfState& x() const { return x_; }
-  // Brought up to date with the deferred predictions when read.
-  const EkfCov& P() const {
-    if (n_pending_ > 0) settle();
-    return P_;
-  }
-  void set(const EkfState& x, const EkfCov& P) { x_ = x, P_ = P, n_pending_ = 0; }
+  const EkfCov& P() const { return P_; }
+  void set(const EkfState& x, const EkfCov& P) { x_ = x, P_ = P; }
   const EkfModel& model() const { return model_; }
-
- private:
-  struct PendingPrediction {  // a prediction not yet applied to P
-    std::array<double, 15> G;  // G's entries (planar_ekf.cpp's g_pattern)
-    double dt;                 // [s]
-    double q_vx;               // v_x's process noise density in the step's mode
-  };
-  static constexpr std::size_t max_pending = 4;
-
- public:
-  // x and P as they are (P's pending predictions included), to go back to.
-  class Saved {
-    friend class PlanarEkf;
-    EkfState x_;
-    EkfCov P_;
-    std::array<PendingPrediction, max_pending> pending_;
-    std::size_t n_pending_;
-  };
-  Saved save() const;
-  void restore(const Saved& saved);
 
  private:
   // A measurement Jacobian by its nonzero entries (row, col, value), at most two a row.
@@ -164,22 +137,15 @@ class PlanarEkf {
   static std::pair<Eigen::Vector2d, SparseRows<4>> encoder_rows(const EkfState& x,
                                                                 const Eigen::Vector2d& z,
                                                                 const ImuInput& u);
-  // The process noise densities per state, v_x's given (it depends on the mode).
-  std::array<double, ekf_dim> process_noise(double q_vx) const;
-  double vx_noise() const { return sliding() ? slide_noise_ : q_.v_x; }
-  // Applies the pending predictions to P, or one prediction.
-  void settle() const;
-  void apply(PendingPrediction p) const;
+  // The process noise densities per state, in the current mode.
+  std::array<double, ekf_dim> process_noise() const;
 
   const EkfModel model_;
   const EkfModel slide_model_;  // model_ with v_x a random walk
   const EkfProcessNoise q_;
   const double gate_chi2_[3];  // thresholds for 1, 2, 3 dimensions
   EkfState x_;
-  // P is P_ with the predictions pending_[0 .. n_pending_) applied.
-  mutable EkfCov P_;
-  mutable std::array<PendingPrediction, max_pending> pending_;
-  mutable std::size_t n_pending_ = 0;
+  EkfCov P_;
   double slide_noise_ = 0.0;  // [m/s^2/sqrt(Hz)], 0: not sliding
 };
 
