@@ -116,6 +116,33 @@ TEST(DelayedFusion, LateResetEqualsResetAtItsSamplingTime) {
   EXPECT_FALSE(late.ekf().sliding());
 }
 
+// Each step is re-propagated in the slide mode it was made in: a fix sampled in slide mode
+// and fused after the slide ended (end_slide between the two) equals the fix fused on time.
+TEST(DelayedFusion, LateFixAcrossTheEndOfASlideEqualsFixOnTime) {
+  const Inputs in = inputs(40);
+  FixMeasurement far;  // gated: the reset that starts the slide, on time in both filters
+  far.tick = 5, far.p = {1.5, -2.0}, far.sigma = 0.02;
+  FixMeasurement fix;
+  fix.tick = 20, fix.p = {1.5, -1.92}, fix.sigma = 0.02;  // 15 steps at ~1 m/s on from `far`
+  DelayedFusion on_time(filter(), 16), late(filter(), 16);
+  for (int k = 0; k < 40; ++k) {
+    for (DelayedFusion* f : {&on_time, &late}) {
+      f->step(in.u[k], 5e-3, in.enc[k]);
+      if (f->tick() == far.tick) {
+        f->keep();
+        EXPECT_TRUE(f->reset(far, 0.05, 0.05, 1.0));
+      }
+      if (f->tick() == fix.tick) f->keep();
+      if (f->tick() == 22) f->end_slide();
+    }
+    if (on_time.tick() == fix.tick) EXPECT_EQ(on_time.fuse(fix), FixOutcome::fused);
+    if (late.tick() == 25) EXPECT_EQ(late.fuse(fix), FixOutcome::fused);
+  }
+  EXPECT_FALSE(late.ekf().sliding());
+  EXPECT_EQ(on_time.ekf().x(), late.ekf().x());
+  EXPECT_EQ(on_time.ekf().P(), late.ekf().P());
+}
+
 // Too old: past the history, or at a step whose posterior was not kept (no fix sampled there).
 TEST(DelayedFusion, TooOldAndGatedFixesLeaveTheEstimate) {
   const Inputs in = inputs(30);

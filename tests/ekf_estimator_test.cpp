@@ -64,7 +64,31 @@ TEST(EkfEstimator, EncodersAreFusedOncePerEncoderPeriod) {
 TEST(EkfEstimator, LongerWindowsKeepTheSpeed) {
   const EncoderGeometry geometry;
   const double quantum = geometry.r * 2 * std::numbers::pi / geometry.cpr / imu_dt;
-  for (double period : {0.002, 0.01, 0.02}) EXPECT_NEAR(roll(period).second, speed, 0.1 * quantum) << period;
+  for (double period : {0.002, 0.01, 0.02})
+    EXPECT_NEAR(roll(period).second, speed, 0.1 * quantum) << period;
+}
+
+// A count latched between two fused readings is not lost: at rest, both wheels step one
+// count at the 2nd sample of a 10 ms window, and the reading at its 5th sample measures that
+// count over the window (0.054 m/s), not the last 2 ms's zero difference.
+TEST(EkfEstimator, ACountBetweenReadingsIsInTheNextReading) {
+  const EncoderGeometry geometry;
+  const double window_speed = geometry.r * 2 * std::numbers::pi / geometry.cpr / 0.01;  // [m/s]
+  EstimatorConfig config;
+  config.encoder_period = 0.01;
+  GaussianSource noise(1);
+  EkfEstimator est(config, sensor_profile(SensorProfile::lab), EkfModel{}, geometry, imu_dt,
+                   BodyState{}, EncoderCounts{}, noise);
+  const double v0 = est.x()[4];  // the initial draw, within a few cm/s of rest
+  for (int k = 1; k <= 5; ++k) {
+    const long long c = k >= 2 ? 1 : 0;
+    est.on_imu(ImuInput{}, {{c, c}, k * imu_dt});
+    if (k < 5) {
+      EXPECT_EQ(est.x()[4], v0) << k;  // nothing fused yet (no acceleration input)
+    }
+  }
+  EXPECT_GT(est.x()[4], 0.5 * window_speed);
+  EXPECT_LT(est.x()[4], 1.5 * window_speed);
 }
 
 // Slide mode (after a gate reset) ends once the encoders have been accepted for reset_after

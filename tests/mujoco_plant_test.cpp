@@ -72,6 +72,21 @@ TEST(MujocoPlant, NominalModelComesFromTheCompiledModel) {
   EXPECT_NEAR(p.damping, 0.01, 1e-12);
 }
 
+// The traction control belongs to the torque map: it knows the wheels as the nominal model
+// does (a 2% short radius under [nominal]), not as the MJCF builds them.
+TEST(MujocoPlant, TractionControlKnowsTheNominalWheels) {
+  MujocoConfig config;
+  config.traction = true;
+  NominalScale nominal;
+  nominal.wheel_radius = 0.98;
+  const MujocoPlant plant(config, RobotParams{}, BodyState{}, te, {}, {}, nominal);
+  ASSERT_NE(plant.traction(), nullptr);
+  EXPECT_NEAR(plant.traction()->r(), 0.98 * 0.35, 1e-12);
+  EXPECT_EQ(plant.traction()->r(), plant.drive().r);
+  EXPECT_EQ(plant.traction()->I_w(), plant.drive().I_w);
+  EXPECT_EQ(MujocoPlant(MujocoConfig{}, RobotParams{}, BodyState{}, te).traction(), nullptr);
+}
+
 TEST(MujocoPlant, MassAndTrackedPointFollowRobotParams) {
   RobotParams robot;
   robot.m = 40.0, robot.d = 0.3;

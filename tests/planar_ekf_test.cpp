@@ -44,7 +44,8 @@ TEST(PlanarEkf, TransitionJacobianMatchesCentralDifferences) {
           const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
           EkfState xp = x, xm = x;
           xp[j] += h, xm[j] -= h;
-          const EkfState fd = (ekf_transition(m, xp, in, dt) - ekf_transition(m, xm, in, dt)) / (2 * h);
+          const EkfState fd =
+              (ekf_transition(m, xp, in, dt) - ekf_transition(m, xm, in, dt)) / (2 * h);
           for (int i = 0; i < ekf_dim; ++i)
             EXPECT_NEAR(F(i, j), fd[i], 1e-6 * std::max(1.0, std::abs(fd[i])))
                 << "F(" << i << "," << j << ") trial " << trial << " dt " << dt;
@@ -190,48 +191,6 @@ TEST(PlanarEkf, EncodersObserveTheForwardSpeedAndTheGyroBias) {
   }
   EXPECT_NEAR(ekf.x()[5], bias, 1e-4);
   EXPECT_NEAR(ekf.x()[4], 0.0, 1e-3);
-}
-
-// The encoders' gate one step ahead decides as predict then update_encoders do, to the bit,
-// at the gate's edge too (property test: random filters in both modes; measurements along a
-// random direction bisected to the last one the step accepts and the first it rejects). Half
-// the trials stand still, with a measurement near zero, so that adjacent measurements are
-// a few units in the last place of the distance apart.
-TEST(PlanarEkf, EncoderGateAheadDecidesAsTheStep) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (SkidModel skid : {SkidModel::skid, SkidModel::random_walk})
-    for (double slide : {0.0, 1.0})
-      for (int trial = 0; trial < 60; ++trial) {
-        const bool still = trial % 4 < 2;
-        EkfState x0 = random_state(rng);
-        if (still) x0[4] = 0.0;
-        const EkfCov A = EkfCov::Random();
-        const EkfCov P0 = A * A.transpose() * 1e-4 + EkfCov::Identity() * 1e-6;
-        PlanarEkf ekf(model(skid), EkfProcessNoise{}, 0.9999, x0, P0);
-        ekf.set_slide(slide);
-        const ImuInput in = still ? ImuInput{x0[5], 0.0} : ImuInput{u(rng), 2.0 * u(rng)};
-        const double dt = trial % 2 ? 2e-3 : 5e-3;
-        const Eigen::Matrix2d R = Eigen::Vector2d(1e-5, 1e-4).asDiagonal();
-        PlanarEkf next = ekf;
-        next.predict(in, dt);
-        const Eigen::Vector2d z0 = (1.0 + next.x()[7]) * Eigen::Vector2d(next.x()[4], in.gyro_z - next.x()[5]);
-        const Eigen::Vector2d dz(u(rng), u(rng));
-        const auto z = [&](double t) { return Eigen::Vector2d(z0 + t * dz); };
-        const auto step_accepts = [&](double t) { return PlanarEkf(next).update_encoders(z(t), R, in); };
-        double lo = 0.0, hi = 1.0;
-        ASSERT_TRUE(step_accepts(lo));
-        while (step_accepts(hi)) hi *= 2.0;
-        for (double mid = 0.5 * (lo + hi); mid > lo && mid < hi; mid = 0.5 * (lo + hi))
-          (step_accepts(mid) ? lo : hi) = mid;
-        EXPECT_TRUE(ekf.encoders_pass_next(z(lo), R, in, dt)) << trial;
-        EXPECT_FALSE(ekf.encoders_pass_next(z(hi), R, in, dt)) << trial;
-        EXPECT_EQ(ekf.encoders_pass_next(z(0.5 * hi), R, in, dt), step_accepts(0.5 * hi));
-        for (double t : {0.0, 0.3 * hi, lo, hi, 3.0 * hi})  // the distance itself, to the bit
-          EXPECT_EQ(ekf.encoder_distance_next(z(t), R, in, dt), next.encoder_distance(z(t), R, in));
-        EXPECT_EQ(ekf.x(), x0);  // the filter is unchanged
-        EXPECT_EQ(ekf.P(), P0);
-      }
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ TEST(GaussianSource, DrawsAreStandardNormal) {
     EXPECT_LT(ks, 1.63 / std::sqrt(n)) << seed;
     for (double k : {3.0, 4.0}) {
       const double p = std::erfc(k / std::numbers::sqrt2);  // P(|z| > k)
-      const auto beyond = std::count_if(z.begin(), z.end(), [k](double v) { return std::abs(v) > k; });
+      const auto beyond =
+          std::count_if(z.begin(), z.end(), [k](double v) { return std::abs(v) > k; });
       EXPECT_NEAR(static_cast<double>(beyond), n * p, 4.0 * std::sqrt(n * p)) << seed << " " << k;
     }
   }

@@ -87,6 +87,10 @@ TEST(EstimatorConfig, TypeFollowsTheProfileAndMustMatchIt) {
   }
   e.encoder_period = 0.0;
   EXPECT_THROW(e.validate(field), std::invalid_argument);
+  e.encoder_period = 1.5;  // longer than a second: refused
+  EXPECT_THROW(e.validate(field), std::invalid_argument);
+  e.encoder_period = 1.0;
+  e.validate(field);
   e.encoder_period = 1e-4;  // below the IMU period: every sample
   e.validate(field);
 }

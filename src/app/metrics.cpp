@@ -454,7 +454,8 @@ Metrics MetricsAccumulator::finish(const RunOutcome& run) {
     // Means over the samples where the NEES is defined; the others are counted, if any.
     if (S.nees_n) m.estimation["nees_mean"] = S.nees_sum / static_cast<double>(S.nees_n);
     if (S.nees_n_settled)
-      m.estimation["nees_mean_settled"] = S.nees_sum_settled / static_cast<double>(S.nees_n_settled);
+      m.estimation["nees_mean_settled"] =
+          S.nees_sum_settled / static_cast<double>(S.nees_n_settled);
     if (S.nees_undefined) m.estimation["nees_undefined_samples"] = S.nees_undefined;
     m.estimation["nees_dof"] = 5;
   }

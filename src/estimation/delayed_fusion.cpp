@@ -14,7 +14,7 @@ bool DelayedFusion::step(const ImuInput& u, double dt,
   ++tick_;
   oldest_ = std::max<long long>(oldest_, tick_ - static_cast<long long>(history_.size()) + 1);
   Step& s = at(tick_);
-  s.tick = tick_, s.u = u, s.dt = dt, s.enc = enc, s.kept = false;
+  s.tick = tick_, s.u = u, s.dt = dt, s.enc = enc, s.slide = ekf_.slide_noise(), s.kept = false;
   return accepted;
 }
 
@@ -43,19 +43,22 @@ bool DelayedFusion::reset(const FixMeasurement& fix, double theta_sigma, double 
   const Step& base = at(fix.tick);
   ekf_.set(base.x, base.P);
   ekf_.reset_to_fix(fix.p, fix.sigma, fix.heading, fix.heading_sigma, theta_sigma, v_sigma);
-  ekf_.set_slide(slide_noise);
-  propagate_from(fix.tick);
+  propagate_from(fix.tick, slide_noise);
   return true;
 }
 
-void DelayedFusion::propagate_from(long long tick) {
+void DelayedFusion::propagate_from(long long tick, std::optional<double> slide) {
+  const double next_mode = slide.value_or(ekf_.slide_noise());
   at(tick).x = ekf_.x(), at(tick).P = ekf_.P();
   for (long long k = tick + 1; k <= tick_; ++k) {
     Step& s = at(k);
+    if (slide) s.slide = *slide;
+    ekf_.set_slide(s.slide);
     ekf_.predict(s.u, s.dt);
     if (s.enc) ekf_.update_encoders(s.enc->z, s.enc->R, s.u);
     if (s.kept) s.x = ekf_.x(), s.P = ekf_.P();
   }
+  ekf_.set_slide(next_mode);
 }
 
 }  // namespace skidpad

@@ -41,7 +41,7 @@ EkfEstimator::EkfEstimator(const EstimatorConfig& config, const SensorsConfig& s
       enc_(encoders),
       gyro_var_(sensors.gyro_density * sensors.gyro_density / imu_dt),
       slip_(config.encoder_slip),
-      encoder_every_(std::max(1.0, std::round(config.encoder_period / imu_dt))),
+      encoder_every_(std::max(1LL, std::llround(config.encoder_period / imu_dt))),
       reset_after_(config.reset_after),
       reset_theta_(config.reset_theta),
       reset_velocity_(config.init_velocity),
@@ -76,23 +76,16 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
     last_counts_ = counts;
     samples_since_counts_ = 0;
   }
-  // The fixes due at this sample arrived before it: fused first, the step is then made once,
-  // from their posterior (the same operations as making it, then re-propagating it). The
-  // encoders' gate is counted as decided before the fixes. In slide mode the fixes come after
-  // the step: its gripping check may end the slide, and they are re-propagated without it.
-  const bool sliding = fusion_.ekf().sliding();
+  // The fixes due at this sample arrived before it: fused first, so the step is made once,
+  // from their posterior (the same operations as making it, then re-propagating it).
   const long long next = fusion_.tick() + 1;
-  const bool early = !sliding && !pending_.empty() && pending_.front().first <= next;
-  const bool accepted_before =
-      !early || !enc || fusion_.ekf().encoders_pass_next(enc->z, enc->R, u, imu_dt_);
-  if (early) deliver(next);
-  const bool accepted = fusion_.step(u, imu_dt_, enc);
-  const bool encoders_accepted = early ? accepted_before : accepted;
+  deliver(next);
+  const bool encoders_accepted = fusion_.step(u, imu_dt_, enc);
   if (!encoders_accepted) ++counters_.encoders_gated;
   // Slide mode ends once the encoders have agreed with the estimate for reset_after: the
   // wheels roll on the ground again. Timed from the first accepted reading, checked at each
   // reading (a gated one starts it again).
-  if (!sliding || !encoders_accepted) {
+  if (!fusion_.ekf().sliding() || !encoders_accepted) {
     gripping_since_ = -1;
   } else if (enc && gripping_since_ < 0) {
     gripping_since_ = fusion_.tick();
@@ -102,7 +95,6 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
     gripping_since_ = -1;
   }
   gyro_z_ = u.gyro_z;
-  if (!early) deliver(next);
   const EkfState& x = fusion_.ekf().x();
   const double omega = u.gyro_z - x[5];
   sum_a_y_ += u.accel_y - x[6] - omega * x[3];

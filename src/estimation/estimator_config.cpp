@@ -27,13 +27,15 @@ void EstimatorConfig::validate(const SensorsConfig& sensors) const {
         "estimator.type: \"ekf\" needs real sensors; set sensors.profile = \"lab\" or \"field\"");
   const std::pair<const char*, double> positive[] = {
       {"vx_noise", vx_noise},         {"vy_noise", vy_noise},       {"pose_noise", pose_noise},
-      {"encoder_slip", encoder_slip}, {"encoder_period", encoder_period},
-      {"init_position", init_position},
+      {"encoder_slip", encoder_slip}, {"init_position", init_position},
       {"init_theta", init_theta},     {"init_velocity", init_velocity},
       {"init_encoder_scale", init_encoder_scale}, {"wheel_bandwidth", wheel_bandwidth},
       {"reset_theta", reset_theta}};
   for (const auto& [key, v] : positive)
     if (!std::isfinite(v) || v <= 0.0) fail(key, "must be finite and > 0", v);
+  // A reading a second long is already far slower than the wheels: beyond that, a typo.
+  if (!(encoder_period > 0.0 && encoder_period <= 1.0))
+    fail("encoder_period", "must be > 0 and <= 1 [s]", encoder_period);
   if (!(gate > 0.0 && gate < 1.0)) fail("gate", "must be in (0, 1)", gate);
   if (!std::isfinite(reset_after) || reset_after < 0.0)
     fail("reset_after", "must be finite and >= 0 (0: never reset)", reset_after);

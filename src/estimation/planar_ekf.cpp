@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 
 #include "skidpad/core/frames.hpp"
 #include "skidpad/estimation/chi_square.hpp"
@@ -58,31 +57,6 @@ constexpr std::array<Entry, 15> g_pattern{{{PX, TH}, {PY, TH}, {PX, VX}, {PY, VX
                                            {PY, VY}, {PX, BG}, {PY, BG}, {TH, BG}, {VX, VX},
                                            {VX, VY}, {VX, BG}, {VY, VX}, {VY, BG}, {VY, BA}}};
 
-// Row v_y of the step: v_y+ and G's entries in that row (at v_x, b_g, b_a).
-struct ForwardRow {
-  double next;
-  std::array<double, 3> G;
-};
-
-ForwardRow forward_row(const EkfState& x, const ImuInput& u, double dt) {
-  const double omega = u.gyro_z - x[BG];  // [rad/s]
-  return {x[VY] + dt * (u.accel_y - x[BA] - omega * x[VX]), {-dt * omega, dt * x[VX], -dt}};
-}
-
-// The encoders read P+ at rows and columns v_y, b_g, k_e: of these rows only v_y's has
-// entries in G, g_pattern's last three (ForwardRow's), which encoder_distance_next relies on.
-constexpr bool g_rows_as_the_encoders_gate_ahead_reads() {
-  for (std::size_t e = 0; e < g_pattern.size(); ++e) {
-    const Entry g = g_pattern[e];
-    if (g.row == BG || g.row == KE) return false;
-    if (g.row == VY && !((e == 12 && g.col == VX) || (e == 13 && g.col == BG) ||
-                         (e == 14 && g.col == BA)))
-      return false;
-  }
-  return g_pattern.size() == 15;
-}
-static_assert(g_rows_as_the_encoders_gate_ahead_reads());
-
 // The transition and its Jacobian, computed together (they share the skid step).
 struct LinearisedStep {
   EkfState next;
@@ -102,24 +76,13 @@ LinearisedStep linearised_step(const EkfModel& model, const EkfState& x, const I
   s.next.segment<2>(PX) += dt * (c * et + x[VY] * el);
   s.next[TH] = x[TH] + omega * dt;
   s.next[VX] = skid.value;
-  const ForwardRow f = forward_row(x, u, dt);
-  s.next[VY] = f.next;
+  s.next[VY] = x[VY] + dt * (u.accel_y - x[BA] - omega * x[VX]);
   const Eigen::Vector2d d_th = dt * (c * el - x[VY] * et);           // dp+/d theta_m
   const Eigen::Vector2d d_bg = dt * model.d * et - 0.5 * dt * d_th;  // omega = gyro - b_g
-  s.G = {d_th.x(),        d_th.y(),      dt * et.x(), dt * et.y(), dt * el.x(),
-         dt * el.y(),      d_bg.x(),      d_bg.y(),    -dt,         skid.d_vx - 1.0,
-         skid.d_vy,        -skid.d_omega, f.G[0],      f.G[1],      f.G[2]};
+  s.G = {d_th.x(),        d_th.y(),      dt * et.x(),         dt * et.y(), dt * el.x(),
+         dt * el.y(),      d_bg.x(),      d_bg.y(),            -dt,         skid.d_vx - 1.0,
+         skid.d_vy,        -skid.d_omega, -dt * omega,         dt * x[VX],  -dt};
   return s;
-}
-
-// X H' for an 8 x 8 X from H's nonzero columns (each row of H has two or fewer, so these are
-// the sums of the dense product, 16 multiply-adds instead of 64 per row).
-template <int M, class Rows>
-[[gnu::always_inline]] inline Eigen::Matrix<double, ekf_dim, M> times_Ht(const EkfCov& X,
-                                                                         const Rows& H) {
-  Eigen::Matrix<double, ekf_dim, M> XHt = Eigen::Matrix<double, ekf_dim, M>::Zero();
-  for (const auto& h : H) XHt.col(h.row) += h.value * X.col(h.col);
-  return XHt;
 }
 
 }  // namespace
@@ -132,7 +95,8 @@ EkfCov ekf_transition_jacobian(const EkfModel& model, const EkfState& x, const I
                                double dt) {
   EkfCov F = EkfCov::Identity();
   const LinearisedStep s = linearised_step(model, x, u, dt);
-  for (std::size_t e = 0; e < g_pattern.size(); ++e) F(g_pattern[e].row, g_pattern[e].col) += s.G[e];
+  for (std::size_t e = 0; e < g_pattern.size(); ++e)
+    F(g_pattern[e].row, g_pattern[e].col) += s.G[e];
   return F;
 }
 
@@ -176,29 +140,9 @@ void PlanarEkf::predict(const ImuInput& u, double dt) {
 #pragma GCC unroll 15
   for (std::size_t e = 0; e < g_pattern.size(); ++e)
     P_.col(g_pattern[e].row) += s.G[e] * FP.col(g_pattern[e].col);
-  const std::array<double, ekf_dim> q = process_noise();
+  const double q[ekf_dim] = {q_.pose, q_.pose, q_.theta, sliding() ? slide_noise_ : q_.v_x,
+                             q_.v_y,   q_.b_g,  q_.b_a,   q_.k_e};
   for (int i = 0; i < ekf_dim; ++i) P_(i, i) += q[i] * q[i] * dt;
-}
-
-std::array<double, ekf_dim> PlanarEkf::process_noise() const {
-  return {q_.pose, q_.pose, q_.theta, sliding() ? slide_noise_ : q_.v_x,
-          q_.v_y,  q_.b_g,  q_.b_a,   q_.k_e};
-}
-
-template <int M, std::size_t N>
-[[gnu::always_inline]] inline PlanarEkf::Innovation<M> PlanarEkf::innovation(
-    const EkfCov& P, const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N>& H,
-    const Eigen::Matrix<double, M, M>& R) const {
-  using MatMM = Eigen::Matrix<double, M, M>;
-  Innovation<M> in;
-  in.PHt = times_Ht<M>(P, H);
-  MatMM HPHt = MatMM::Zero();
-  for (const SparseEntry& h : H) HPHt.row(h.row) += h.value * in.PHt.row(h.col);
-  in.S = HPHt + R;
-  const Eigen::LLT<MatMM> llt(in.S);
-  in.d2 = llt.info() == Eigen::Success ? nu.dot(llt.solve(nu))
-                                       : std::numeric_limits<double>::quiet_NaN();
-  return in;
 }
 
 template <int M, std::size_t N>
@@ -206,12 +150,24 @@ bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N
                        const Eigen::Matrix<double, M, M>& R) {
   using MatMM = Eigen::Matrix<double, M, M>;
   using Mat8M = Eigen::Matrix<double, ekf_dim, M>;
-  const Innovation<M> in = innovation(P_, nu, H, R);
-  if (!(in.d2 <= gate_chi2_[M - 1])) return false;
-  const Mat8M& PHt = in.PHt;
+  // X H' for an 8 x 8 X from H's nonzero columns (each row of H has two or fewer, so these
+  // are the sums of the dense product, 16 multiply-adds instead of 64 per row).
+  const auto times_Ht = [&H](const EkfCov& X) {
+    Mat8M XHt = Mat8M::Zero();
+    for (const SparseEntry& h : H) XHt.col(h.row) += h.value * X.col(h.col);
+    return XHt;
+  };
+  const Mat8M PHt = times_Ht(P_);
+  MatMM HPHt = MatMM::Zero();
+  for (const SparseEntry& h : H) HPHt.row(h.row) += h.value * PHt.row(h.col);
+  const MatMM S = HPHt + R;
+  const Eigen::LLT<MatMM> llt(S);
+  if (llt.info() != Eigen::Success) return false;
+  const double d2 = nu.dot(llt.solve(nu));  // squared Mahalanobis distance
+  if (!(d2 <= gate_chi2_[M - 1])) return false;
   // S is M x M (M <= 3) and positive definite: its closed-form inverse is cheaper than a
   // triangular solve with 8 right-hand sides.
-  const Mat8M K = PHt * MatMM(in.S.inverse());
+  const Mat8M K = PHt * MatMM(S.inverse());
   x_ += K * nu;
   // Joseph form (I - K H) P (I - K H)' + K R K' (in exact arithmetic symmetric and PSD for
   // any K; as computed, symmetric to rounding), grouped through the 8 x M factors:
@@ -219,55 +175,16 @@ bool PlanarEkf::update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N
   // A (I - K H)' + K R K' = A - (A H' - K R) K'. A H' - K R is P H' - K S, zero for the exact
   // gain, but only computed from A does P stay positive definite (lab's 1 mm fixes).
   const EkfCov A = P_ - K * PHt.transpose();
-  P_ = A - (times_Ht<M>(A, H) - K * R) * K.transpose();
+  P_ = A - (times_Ht(A) - K * R) * K.transpose();
   return true;
-}
-
-std::pair<Eigen::Vector2d, PlanarEkf::SparseRows<4>> PlanarEkf::encoder_rows(
-    const EkfState& x, const Eigen::Vector2d& z, const ImuInput& u) {
-  const double scale = 1.0 + x[KE], omega = u.gyro_z - x[BG];
-  const SparseRows<4> H{{{0, VY, scale}, {0, KE, x[VY]}, {1, BG, -scale}, {1, KE, omega}}};
-  return {Eigen::Vector2d(z[0] - scale * x[VY], z[1] - scale * omega), H};
 }
 
 bool PlanarEkf::update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
                                 const ImuInput& u) {
-  const auto [nu, H] = encoder_rows(x_, z, u);
+  const double scale = 1.0 + x_[KE], omega = u.gyro_z - x_[BG];
+  const SparseRows<4> H{{{0, VY, scale}, {0, KE, x_[VY]}, {1, BG, -scale}, {1, KE, omega}}};
+  const Eigen::Vector2d nu(z[0] - scale * x_[VY], z[1] - scale * omega);
   return update<2>(nu, H, R);
-}
-
-double PlanarEkf::encoder_distance(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
-                                   const ImuInput& u) const {
-  const auto [nu, H] = encoder_rows(x_, z, u);
-  return innovation(P_, nu, H, R).d2;
-}
-
-double PlanarEkf::encoder_distance_next(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
-                                        const ImuInput& u, double dt) const {
-  // predict's x+ and P+ = F P F' + Q dt (F = I + G) at the rows and columns the encoders read
-  // (v_y, b_g, k_e), each entry summed in predict's order: FP = P + G P, then FP + FP G'. G's
-  // only row among them is v_y's (g_rows_as_the_encoders_gate_ahead_reads).
-  const ForwardRow f = forward_row(x_, u, dt);
-  const std::array<double, ekf_dim> q = process_noise();
-  EkfCov P = EkfCov::Zero();
-  for (int i : {VY, BG, KE}) {
-    Eigen::Matrix<double, 1, ekf_dim> FP = P_.row(i);
-    if (i == VY) {
-      FP += f.G[0] * P_.row(VX);
-      FP += f.G[1] * P_.row(BG);
-      FP += f.G[2] * P_.row(BA);
-    }
-    P(i, BG) = FP[BG], P(i, KE) = FP[KE];
-    P(i, VY) = FP[VY];
-    P(i, VY) += f.G[0] * FP[VX];
-    P(i, VY) += f.G[1] * FP[BG];
-    P(i, VY) += f.G[2] * FP[BA];
-    P(i, i) += q[i] * q[i] * dt;
-  }
-  EkfState x = x_;
-  x[VY] = f.next;
-  const auto [nu, H] = encoder_rows(x, z, u);
-  return innovation(P, nu, H, R).d2;
 }
 
 bool PlanarEkf::update_fix(const Eigen::Vector2d& p, double sigma, double heading,

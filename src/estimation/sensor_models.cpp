@@ -27,7 +27,11 @@ struct Ziggurat {
   }
 };
 
-const Ziggurat zig;
+// Built on first use, so that a draw during another file's static initialisation sees it.
+const Ziggurat& ziggurat() {
+  static const Ziggurat z;
+  return z;
+}
 
 // A uniform draw in (0, 1] from the top 53 bits.
 double uniform_open0(std::uint64_t bits) { return static_cast<double>((bits >> 11) + 1) * 0x1p-53; }
@@ -35,6 +39,7 @@ double uniform_open0(std::uint64_t bits) { return static_cast<double>((bits >> 1
 }  // namespace
 
 double GaussianSource::operator()() {
+  const Ziggurat& zig = ziggurat();
   for (;;) {
     const std::uint64_t bits = rng_();
     const int i = static_cast<int>(bits & (Ziggurat::layers - 1));  // low bits: the layer

@@ -38,7 +38,9 @@ int sensor_adr(const mjModel* m, const std::string& file, const char* name, mjtS
 Eigen::Quaterniond quat(const Eigen::Vector4d& q) { return {q[0], q[1], q[2], q[3]}; }
 
 // A framequat reading (w, x, y, z) as a rotation matrix.
-Eigen::Matrix3d rotation(const Eigen::Vector4d& q) { return quat(q).normalized().toRotationMatrix(); }
+Eigen::Matrix3d rotation(const Eigen::Vector4d& q) {
+  return quat(q).normalized().toRotationMatrix();
+}
 
 }  // namespace
 

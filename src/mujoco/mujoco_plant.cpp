@@ -152,7 +152,8 @@ void MujocoPlant::place(const BodyState& initial) {
   // Moves the chassis horizontally so that M is at initial.p_WM.
   auto put_m_at_initial = [&] {
     mj_kinematics(m, d);
-    for (int k = 0; k < 2; ++k) d->qpos[qa + k] += initial.p_WM[k] - d->site_xpos[3 * el_.site_M + k];
+    for (int k = 0; k < 2; ++k)
+      d->qpos[qa + k] += initial.p_WM[k] - d->site_xpos[3 * el_.site_M + k];
   };
   auto set_orientation = [&](const Eigen::Quaterniond& q) {
     const Eigen::Quaterniond n = q.normalized();
@@ -177,7 +178,8 @@ void MujocoPlant::place(const BodyState& initial) {
   key.append(reinterpret_cast<const char*>(m), offsetof(mjModel, buffer));
   key.append(buffer, texture);
   key.append(texture + m->ntexdata, buffer + m->nbuffer);
-  key.append(reinterpret_cast<const char*>(d->qpos), sizeof(mjtNum) * static_cast<std::size_t>(m->nq));
+  key.append(reinterpret_cast<const char*>(d->qpos),
+             sizeof(mjtNum) * static_cast<std::size_t>(m->nq));
   if (!restore_rest(key)) {
     for (int i = 0, n = static_cast<int>(std::ceil(settle_time / dt)); i < n; ++i) mj_step(m, d);
     contact_force_[0] = contact_force_[1] = Eigen::Vector3d::Zero();
@@ -444,6 +446,8 @@ void MujocoPlant::advance(const Command& command, double duration) {
     measured_ = ekf_->sample(duration);
   else
     estimator_.update(read_sensors(el_.sensors, d), duration);
+  // Unwrapped twice, as truth() was before it was kept: the heading near the last one, then
+  // the state near that heading (the oracle logs' bits).
   theta_truth_ = true_heading(theta_truth_);
   truth_ = true_state(theta_truth_);
 }
@@ -532,8 +536,9 @@ void MujocoPlant::estimation_values(const BodyState& truth, std::vector<double>&
                                                    : std::numeric_limits<double>::quiet_NaN();
   const FusionCounters& n = ekf_->counters();
   const BodyState now = ekf_->current();  // what the torque map's next step sees
-  const Eigen::Vector2d slip_seen =  // rim minus ground speed [m/s]
-      drive_.r * (suite_->wheel_speeds() - rolling_wheel_speeds(drive_, {now.v_x, now.v_y, now.v_theta}));
+  const Eigen::Vector2d slip_seen =       // rim minus ground speed [m/s]
+      drive_.r *
+      (suite_->wheel_speeds() - rolling_wheel_speeds(drive_, {now.v_x, now.v_y, now.v_theta}));
   const double values[] = {e.p_WM.x(),
                            e.p_WM.y(),
                            e.theta,

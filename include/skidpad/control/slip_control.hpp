@@ -55,6 +55,9 @@ class SlipController {
                         const Eigen::Vector2d& v_g, double dt) const;
   void record(const Eigen::Vector2d& applied, const Eigen::Vector2d& sigma);
 
+  double r() const { return r_; }      // [m]
+  double I_w() const { return I_w_; }  // [kg m^2]
+
  private:
   SlipControlGains gains_;
   double r_, I_w_;  // [m], [kg m^2]

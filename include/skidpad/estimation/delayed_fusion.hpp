@@ -57,15 +57,18 @@ class DelayedFusion {
     ImuInput u;
     double dt = 0.0;
     std::optional<EncoderMeasurement> enc;
-    bool kept = false;  // x and P hold the posterior after this step
+    double slide = 0.0;  // the slide mode's density it is made in (0: not sliding)
+    bool kept = false;   // x and P hold the posterior after this step
     EkfState x;
     EkfCov P;
   };
   Step& at(long long tick) { return history_[static_cast<std::size_t>(tick) % history_.size()]; }
   // Whether the posterior of `tick` is at hand.
   bool held(long long tick) { return tick >= oldest_ && tick <= tick_ && at(tick).kept; }
-  // Stores the filter as the posterior of `tick` and re-propagates the steps after it.
-  void propagate_from(long long tick);
+  // Stores the filter as the posterior of `tick` and re-propagates the steps after it, each
+  // in its own slide mode, or all in slide mode of density `slide` if given (a gate reset);
+  // the filter is left in the mode of the next step.
+  void propagate_from(long long tick, std::optional<double> slide = std::nullopt);
 
   PlanarEkf ekf_;
   std::vector<Step> history_;  // ring buffer indexed by tick

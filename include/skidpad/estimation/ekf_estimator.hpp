@@ -28,7 +28,7 @@ struct EncoderCounts {
 
 struct FusionCounters {
   long long fixes_fused = 0, fixes_gated = 0, fixes_too_old = 0;
-  long long encoders_gated = 0;
+  long long encoders_gated = 0;  // readings the gate rejected when their step was made
   long long gate_resets = 0;  // estimator.reset_after: resets to a gated fix
   long long slides_ended = 0;  // returns from slide mode to the skid model
 };
@@ -65,7 +65,7 @@ class EkfEstimator {
   const EncoderGeometry enc_;
   const double gyro_var_;  // white-noise variance of one gyro sample [rad^2/s^2]
   const double slip_;      // [m/s]
-  const double encoder_every_;  // IMU samples per encoder reading fused (whole, >= 1)
+  const long long encoder_every_;  // IMU samples per encoder reading fused (>= 1)
   long long samples_since_counts_ = 0;  // IMU samples since the last fused counts
   const double reset_after_, reset_theta_, reset_velocity_;  // [s], [rad], [m/s]
   const double slide_noise_;    // [m/s^2/sqrt(Hz)]

@@ -24,7 +24,6 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
-#include <utility>
 
 #include "skidpad/estimation/estimator_config.hpp"
 
@@ -78,19 +77,6 @@ class PlanarEkf {
   // Encoders: z = (v_y [m/s], omega [rad/s]) with covariance R; u is the IMU sample of this
   // step (predicted: (1 + k_e) (v_y, gyro_z - b_g)). Returns false when gated out.
   bool update_encoders(const Eigen::Vector2d& z, const Eigen::Matrix2d& R, const ImuInput& u);
-  // The squared Mahalanobis distance update_encoders(z, R, u) gates (NaN if its innovation
-  // covariance is not positive definite), now and after predict(u, dt): the latter to the bit
-  // as predict then update_encoders compute it, without changing the filter, from the rows
-  // and columns of the predicted covariance the encoders read (a fraction of a step's cost).
-  double encoder_distance(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
-                          const ImuInput& u) const;
-  double encoder_distance_next(const Eigen::Vector2d& z, const Eigen::Matrix2d& R,
-                               const ImuInput& u, double dt) const;
-  // Whether predict(u, dt) then update_encoders(z, R, u) would accept the encoders.
-  bool encoders_pass_next(const Eigen::Vector2d& z, const Eigen::Matrix2d& R, const ImuInput& u,
-                          double dt) const {
-    return encoder_distance_next(z, R, u, dt) <= gate_chi2_[1];
-  }
   // A fix of the site's position (sigma per axis [m]) and, if heading_sigma > 0, the heading.
   bool update_fix(const Eigen::Vector2d& p, double sigma, double heading, double heading_sigma);
   // Gate reset to a fix (no gate): M's position to the fix's less the lever arm, with the
@@ -104,6 +90,7 @@ class PlanarEkf {
   // density noise [m/s^2/sqrt(Hz)]; 0 returns to the configured skid model.
   void set_slide(double noise) { slide_noise_ = noise; }
   bool sliding() const { return slide_noise_ > 0.0; }
+  double slide_noise() const { return slide_noise_; }
 
   const EkfState& x() const { return x_; }
   const EkfCov& P() const { return P_; }
@@ -122,23 +109,6 @@ class PlanarEkf {
   template <int M, std::size_t N>
   bool update(const Eigen::Matrix<double, M, 1>& nu, const SparseRows<N>& H,
               const Eigen::Matrix<double, M, M>& R);
-  // An update's P H' and S = H P H' + R for a covariance P, and nu's squared Mahalanobis
-  // distance (NaN if S is not positive definite).
-  template <int M>
-  struct Innovation {
-    Eigen::Matrix<double, ekf_dim, M> PHt;
-    Eigen::Matrix<double, M, M> S;
-    double d2;
-  };
-  template <int M, std::size_t N>
-  Innovation<M> innovation(const EkfCov& P, const Eigen::Matrix<double, M, 1>& nu,
-                           const SparseRows<N>& H, const Eigen::Matrix<double, M, M>& R) const;
-  // The encoders' innovation and Jacobian at x (u: the IMU sample of the step).
-  static std::pair<Eigen::Vector2d, SparseRows<4>> encoder_rows(const EkfState& x,
-                                                                const Eigen::Vector2d& z,
-                                                                const ImuInput& u);
-  // The process noise densities per state, in the current mode.
-  std::array<double, ekf_dim> process_noise() const;
 
   const EkfModel model_;
   const EkfModel slide_model_;  // model_ with v_x a random walk

@@ -82,7 +82,9 @@ class MujocoPlant final : public Plant {
 
   // Masses, centre-of-mass height and caster position of the robot at rest at t = 0.
   std::optional<SupportModel> support() const override { return support_; }
-  const DriveParams& drive() const { return drive_; }
+  const DriveParams& drive() const { return drive_; }  // the nominal model's
+  // [mujoco.traction]'s controller, when on.
+  const SlipController* traction() const { return slip_ ? &*slip_ : nullptr; }
   Eigen::Vector2d commanded_acceleration() const { return a_c_; }  // a_c [m/s^2]
   std::optional<Eigen::Vector2d> realised_jerk() const override { return realised_jerk_; }
   Eigen::Vector2d torques() const;                 // applied (left, right) [N m]
