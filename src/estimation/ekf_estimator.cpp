@@ -84,7 +84,7 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
   if (!encoders_accepted) ++counters_.encoders_gated;
   // Slide mode ends once the encoders have agreed with the estimate for reset_after: the
   // wheels roll on the ground again. Timed from the first accepted reading, checked at each
-  // reading (a gated one starts it again).
+  // reading (a gated one starts it again); after a gate reset fused just now, from this step's.
   if (!fusion_.ekf().sliding() || !encoders_accepted) {
     gripping_since_ = -1;
   } else if (enc && gripping_since_ < 0) {
