@@ -84,10 +84,15 @@ void BM_PlantAdvance(benchmark::State& state) {
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_ReplayPlantAdvance(benchmark::State& state) {
+// The oracle plant's steps of BM_PlantAdvance/0, recorded for replay.
+bench::RunReplay oracle_replay() {
   MujocoPlant plant(config(), RobotParams{}, start(), te);
   std::vector<double> extra;
-  bench::RunReplay replay(plant, [&] { plant_loop(plant, extra); });
+  return bench::RunReplay(plant, [&] { plant_loop(plant, extra); });
+}
+
+void BM_ReplayPlantAdvance(benchmark::State& state) {
+  bench::RunReplay replay = oracle_replay();
   DataPtr d = make_data(replay.model());
   for (auto _ : state) replay_loop(replay, d.get());
   state.counters["sim_s"] = benchmark::Counter(sim_time, benchmark::Counter::kIsIterationInvariantRate);
@@ -167,16 +172,10 @@ int run_once(const std::string& which) {
     circle_loop(s);
     return 0;
   }
-  if (which == "replay-circle") {
-    bench::RunReplay replay(circle("controller.type=\"twisting\""));
-    DataPtr d = make_data(replay.model());
-    replay_loop(replay, d.get());
-    return 0;
-  }
-  if (which == "replay-oracle") {
-    MujocoPlant plant(config(), RobotParams{}, start(), te);
-    std::vector<double> extra;
-    bench::RunReplay replay(plant, [&] { plant_loop(plant, extra); });
+  if (which == "replay-circle" || which == "replay-oracle") {
+    bench::RunReplay replay = which == "replay-oracle"
+                                  ? oracle_replay()
+                                  : bench::RunReplay(circle("controller.type=\"twisting\""));
     DataPtr d = make_data(replay.model());
     replay_loop(replay, d.get());
     return 0;

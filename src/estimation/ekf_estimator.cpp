@@ -78,8 +78,7 @@ void EkfEstimator::on_imu(const ImuInput& u, const EncoderCounts& counts) {
   }
   // The fixes due at this sample arrived before it: fused first, so the step is made once,
   // from their posterior (the same operations as making it, then re-propagating it).
-  const long long next = fusion_.tick() + 1;
-  deliver(next);
+  deliver(fusion_.tick() + 1);
   const bool encoders_accepted = fusion_.step(u, imu_dt_, enc);
   if (!encoders_accepted) ++counters_.encoders_gated;
   // Slide mode ends once the encoders have agreed with the estimate for reset_after: the

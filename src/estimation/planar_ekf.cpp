@@ -222,7 +222,8 @@ void PlanarEkf::reset_to_fix(const Eigen::Vector2d& p, double sigma, double head
   const Eigen::Matrix<double, 2, ekf_dim> C = -J * P_.row(TH);
   P_.middleRows<2>(PX) = C;
   P_.middleCols<2>(PX) = C.transpose();
-  P_.block<2, 2>(PX, PX) = sigma * sigma * Eigen::Matrix2d::Identity() + P_(TH, TH) * J * J.transpose();
+  P_.block<2, 2>(PX, PX) =
+      sigma * sigma * Eigen::Matrix2d::Identity() + P_(TH, TH) * J * J.transpose();
 }
 
 }  // namespace skidpad
