@@ -23,6 +23,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)  # PNG frames' deflate
+find_package(Freetype REQUIRED)  # the text of figures (plot/)
 
 set(SKIDPAD_WARNINGS -Wall -Wextra -Wpedantic)
 # GCC 12's -Wrestrict fires on inlined std::string concatenation in optimised builds (a false
@@ -34,11 +35,11 @@ endif()
 # The library: one folder a layer. core/, control/ and estimation/ (sensor noise models, the
 # EKF) are plain C++ and Eigen (no MuJoCo);
 # plant/ holds the plant interface and the paper's plant; mujoco/ and render/ are the only
-# users of <mujoco/mujoco.h>; app/ is one run (scenario, log, metrics, figure); study/ is
-# what runs many (sweeps, merge, compare).
+# users of <mujoco/mujoco.h>; plot/ draws figures (axes, curves, text); app/ is one run
+# (scenario, log, metrics, figure); study/ is what runs many (sweeps, merge, compare).
 file(GLOB SKIDPAD_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/control/*.cpp src/plant/*.cpp src/estimation/*.cpp src/mujoco/*.cpp src/render/*.cpp
-  src/app/*.cpp src/study/*.cpp)
+  src/plot/*.cpp src/app/*.cpp src/study/*.cpp)
 add_library(skidpad ${SKIDPAD_SOURCES})
 add_library(skidpad::skidpad ALIAS skidpad)
 target_include_directories(skidpad PUBLIC
@@ -59,7 +60,7 @@ set_target_properties(skidpad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(skidpad PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 target_link_libraries(skidpad
   PUBLIC Eigen3::Eigen mujoco::mujoco nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::Deflate Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE tomlplusplus::tomlplusplus PNG::PNG PkgConfig::Deflate Freetype::Freetype Threads::Threads ${CMAKE_DL_LIBS})
 # OSMesa's headers only: the library is loaded when a process first renders (gl_context.cpp).
 target_include_directories(skidpad PRIVATE $<TARGET_PROPERTY:PkgConfig::OSMesa,INTERFACE_INCLUDE_DIRECTORIES>)
 
@@ -84,6 +85,7 @@ find_dependency(mujoco 2.2)
 find_dependency(nlohmann_json 3.10)
 find_dependency(tomlplusplus)
 find_dependency(PNG)
+find_dependency(Freetype)
 find_dependency(Threads)
 find_dependency(PkgConfig)
 pkg_check_modules(Deflate REQUIRED IMPORTED_TARGET libdeflate)

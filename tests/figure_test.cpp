@@ -1,5 +1,6 @@
 // The figure drawn from decimated data against the same figure drawn from every sample of
-// the log: a chattering MuJoCo run whose w~ and torque panels are filled by switching.
+// the log: a chattering MuJoCo run whose w~ and torque panels are filled by switching; the
+// gnuplot script drawing the same data; gnuplot started ahead of its script.
 #include "skidpad/app/figure.hpp"
 
 #include <gtest/gtest.h>
@@ -15,22 +16,27 @@
 namespace skidpad {
 namespace {
 
-// Draws `log` into dir/<name>.png from data decimated into `bins` time columns.
+// Draws `log` into dir/<name>.png from data decimated into `bins` time columns, as a run
+// draws figure.png.
 Image draw(const RunLog& log, double duration, int bins, const std::filesystem::path& dir,
            const std::string& name) {
   FigureData data(dir / (name + ".dat"), duration, bins);
   log.replay(data);
   data.close();
-  std::ofstream(dir / (name + ".gp")) << data.script("test", name + ".dat", name + ".png");
-  EXPECT_TRUE(run_gnuplot(dir, name + ".gp"));
+  EXPECT_TRUE(write_chart_png(dir / (name + ".png"), data.chart("test")));
   return read_png(dir / (name + ".png"));
+}
+
+const Scenario& thirty_seconds() {
+  static const Scenario s =
+      load_scenario(std::string(SKIDPAD_SOURCE_DIR) + "/scenarios/paper-circle.toml",
+                    {"simulation.plant=\"mujoco\"", "simulation.duration=30"});
+  return s;
 }
 
 TEST(FigureData, DecimatedFigureLooksLikeTheFullOne) {
   const test::ScratchDir dir;
-  const Scenario s = load_scenario(std::string(SKIDPAD_SOURCE_DIR) + "/scenarios/paper-circle.toml",
-                                   {"simulation.plant=\"mujoco\"", "simulation.duration=30"});
-  const RunResult run = simulate(s);
+  const RunResult run = simulate(thirty_seconds());
   ASSERT_EQ(run.log.rows(), 3001u);
   // Every sample its own column: the full log.
   const Image full = draw(run.log, 30.0, 30 * 3001, dir.path(), "full");
@@ -53,10 +59,28 @@ TEST(FigureData, DecimatedFigureLooksLikeTheFullOne) {
     std::filesystem::copy_file(dir.path() / "decimated.png", std::filesystem::path(keep) / "decimated.png",
                                std::filesystem::copy_options::overwrite_existing);
   }
-  // Measured: 0.7 % of the pixels differ at all (anti-aliasing at the curves' edges), 0.06 %
-  // by more than a quarter of the range.
+  // Measured: 1.6 % of the pixels differ at all (anti-aliasing at the curves' edges),
+  // 0.003 % by more than a quarter of the range.
   EXPECT_LT(strong / pixels, 0.005);
   EXPECT_LT(differ / pixels, 0.05);
+}
+
+// figure.gp, the user's way to restyle the figure, draws the same data with gnuplot.
+TEST(FigureData, TheGnuplotScriptDrawsTheData) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const test::ScratchDir dir;
+  Scenario s = thirty_seconds();
+  s.simulation.duration = 3.0;
+  const RunResult run = simulate(s);
+  FigureData data(dir.path() / "figure.dat", 3.0);
+  run.log.replay(data);
+  data.close();
+  std::ofstream(dir.path() / "figure.gp") << data.script("test", "figure.dat", "gnuplot.png");
+  ASSERT_TRUE(run_gnuplot(dir.path(), "figure.gp"));
+  const Image png = read_png(dir.path() / "gnuplot.png");
+  EXPECT_EQ(png.width, 1400);
+  EXPECT_EQ(png.height, 3 * 420);  // six panels: the MuJoCo plant's slip and torques too
+  EXPECT_EQ(data.chart("test").panels.size(), 6u);
 }
 
 // gnuplot started ahead of its script draws it into the working directory; a script that

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "skidpad/render/png_io.hpp"
+
 namespace skidpad {
 namespace {
 
@@ -87,6 +89,8 @@ void FigureData::begin(const std::vector<std::string>& columns, std::size_t) {
   t_ = find(columns, "t_s");
   if (t_ < 0) throw std::invalid_argument("figure: the log has no t_s column");
   bin_.assign(curves_.size(), Keep{});
+  kept_x_.assign(curves_.size(), {});
+  kept_y_.assign(curves_.size(), {});
   current_ = -1;
   rows_ = 0;
 }
@@ -142,6 +146,8 @@ void FigureData::write_bin() {
   line_.clear();
   for (int r = 0; r < 4; ++r) {
     for (std::size_t c = 0; c < bin_.size(); ++c) {
+      kept_x_[c].push_back(bin_[c].s[r].x);
+      kept_y_[c].push_back(bin_[c].s[r].y);
       if (c) line_ += ' ';
       append_number(line_, bin_[c].s[r].x);
       line_ += ' ';
@@ -162,12 +168,28 @@ void FigureData::close() {
     throw std::runtime_error(file_.string() + ": write failed (" + std::strerror(errno) + ")");
 }
 
-std::string FigureData::script(const std::string& title, const std::string& dat,
-                               const std::string& png) const {
-  // Equal axes unless the path is so elongated (a straight line) that they would hide it.
+// Equal axes unless the path is so elongated (a straight line) that they would hide it.
+bool FigureData::equal_axes() const {
   auto span = [&](int i) { return max_[i] >= min_[i] ? max_[i] - min_[i] : 0.0; };
   const double sx = std::max(span(0), span(1)), sy = std::max(span(2), span(3));
-  const bool equal = std::min(sx, sy) > 0.25 * std::max(sx, sy);
+  return std::min(sx, sy) > 0.25 * std::max(sx, sy);
+}
+
+Chart FigureData::chart(const std::string& title) const {
+  Chart c;
+  c.title = title;
+  for (const Panel& p : panels_) {
+    skidpad::Panel& out = c.panels.emplace_back();
+    out.title = p.title, out.xlabel = p.xlabel, out.ylabel = p.ylabel;
+    out.equal_axes = p.path && equal_axes();
+    for (const std::size_t k : p.curves) out.series.push_back({curves_[k].title, kept_x_[k], kept_y_[k]});
+  }
+  return c;
+}
+
+std::string FigureData::script(const std::string& title, const std::string& dat,
+                               const std::string& png) const {
+  const bool equal = equal_axes();
   const int rows = static_cast<int>((panels_.size() + 1) / 2);
   std::ostringstream gp;
   gp << "# skidpad figure: edit and run `gnuplot figure.gp` in this directory to restyle.\n"
@@ -190,6 +212,26 @@ std::string FigureData::script(const std::string& title, const std::string& dat,
   }
   gp << "unset multiplot\n";
   return gp.str();
+}
+
+// libdeflate's level for figures: on figure.png level 2 deflates faster than level 1 (long
+// runs of white), and higher levels gain a few percent of size for more time.
+constexpr int png_level = 2;
+
+bool write_chart_png(const std::filesystem::path& png, const Chart& chart) {
+  const auto font = Font::find_default();
+  if (!font) {
+    static bool warned = false;
+    if (!warned)
+      std::cerr << "skidpad: no font for figures (DejaVuSans.ttf of fonts-dejavu-core, or "
+                   "$SKIDPAD_FONT): no figure drawn (the data is kept)\n";
+    warned = true;
+    return false;
+  }
+  std::vector<unsigned char> bytes;
+  draw_chart(chart, Font(*font)).encode_png(bytes, png_level);
+  write_file_atomic(png, bytes);
+  return true;
 }
 
 namespace {

@@ -33,10 +33,7 @@ RunWriter::RunWriter(const std::filesystem::path& dir, const Scenario& scenario,
       scenario_(scenario),
       csv_(dir / "log.csv"),
       metrics_(scenario.metrics, scenario.controller.te) {
-  if (figure) {
-    figure_.emplace(dir / "figure.dat", scenario.simulation.duration);
-    gnuplot_.emplace(dir);
-  }
+  if (figure) figure_.emplace(dir / "figure.dat", scenario.simulation.duration);
 }
 
 void RunWriter::begin(const std::vector<std::string>& columns, std::size_t max_rows) {
@@ -66,7 +63,7 @@ Metrics RunWriter::finish(const RunOutcome& run) {
     gp << figure_->script(title, "figure.dat", "figure.png");
     if (!gp.flush()) throw std::runtime_error((dir_ / "figure.gp").string() + ": write failed");
     gp.close();
-    gnuplot_->draw({"figure.gp"});
+    write_chart_png(dir_ / "figure.png", figure_->chart(title));
   }
   return m;
 }

@@ -19,12 +19,13 @@ struct CompressorFree {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
 };
 
-// One compressor a thread (the frame writer's), at libdeflate's fastest level.
-libdeflate_compressor* compressor() {
-  thread_local std::unique_ptr<libdeflate_compressor, CompressorFree> c(
-      libdeflate_alloc_compressor(1));
-  if (!c) throw std::runtime_error("render: cannot allocate a deflate compressor");
-  return c.get();
+// One compressor a thread and level (the frame writer's, the figure's).
+libdeflate_compressor* compressor(int level) {
+  thread_local std::unique_ptr<libdeflate_compressor, CompressorFree> c[13];
+  if (level < 0 || level > 12) throw std::invalid_argument("render: deflate level outside 0-12");
+  if (!c[level]) c[level].reset(libdeflate_alloc_compressor(level));
+  if (!c[level]) throw std::runtime_error("render: cannot allocate a deflate compressor");
+  return c[level].get();
 }
 
 void put_u32(std::vector<unsigned char>& out, std::uint32_t v) {
@@ -63,25 +64,36 @@ void encode_png(const Image& image, std::vector<unsigned char>& out) {
     line[0] = 0;
     std::memcpy(line + 1, image.row(y), stride);
   }
-  libdeflate_compressor* c = compressor();
-  const std::size_t bound = libdeflate_zlib_compress_bound(c, raw.size());
+  encode_png_scanlines(raw.data(), image.width, image.height, 1, out);
+}
+
+void encode_png_scanlines(const unsigned char* scanlines, int width, int height, int level,
+                          std::vector<unsigned char>& out) {
+  const std::size_t size = static_cast<std::size_t>(height) * (3 * static_cast<std::size_t>(width) + 1);
+  libdeflate_compressor* c = compressor(level);
+  // Deflated into memory never zeroed: only the pages written are touched (a first touch
+  // costs ~4 us a 4 KiB page here, and the bound is the image's size).
+  thread_local std::unique_ptr<unsigned char[]> deflated;
+  thread_local std::size_t capacity = 0;
+  const std::size_t bound = libdeflate_zlib_compress_bound(c, size);
+  if (bound > capacity) deflated.reset(new unsigned char[bound]), capacity = bound;
+  const std::size_t n = libdeflate_zlib_compress(c, scanlines, size, deflated.get(), bound);
+  if (n == 0) throw std::runtime_error("render: PNG encoding failed: deflate output too large");
 
   static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   out.assign(signature, signature + 8);
   std::size_t start = open_chunk(out, "IHDR");
-  put_u32(out, static_cast<std::uint32_t>(image.width));
-  put_u32(out, static_cast<std::uint32_t>(image.height));
+  put_u32(out, static_cast<std::uint32_t>(width));
+  put_u32(out, static_cast<std::uint32_t>(height));
   out.insert(out.end(), {8, 2, 0, 0, 0});  // 8-bit RGB, deflate, adaptive filters, no interlace
   close_chunk(out, start);
   start = open_chunk(out, "IDAT");
-  out.resize(start + 4 + bound);
-  const std::size_t n = libdeflate_zlib_compress(c, raw.data(), raw.size(), out.data() + start + 4, bound);
-  if (n == 0) throw std::runtime_error("render: PNG encoding failed: deflate output too large");
-  out.resize(start + 4 + n);
+  out.insert(out.end(), deflated.get(), deflated.get() + n);
   close_chunk(out, start);
   start = open_chunk(out, "IEND");
   close_chunk(out, start);
 }
+
 Image read_png(const std::filesystem::path& file) {
   png_image header;
   std::memset(&header, 0, sizeof header);

@@ -40,7 +40,6 @@ class RunWriter final : public LogSink {
   CsvLog csv_;
   MetricsAccumulator metrics_;
   std::optional<FigureData> figure_;
-  std::optional<GnuplotProcess> gnuplot_;  // started with the run, draws at finish()
 };
 
 // Writes the files of a run held in memory into `dir` (which exists); returns the metrics.

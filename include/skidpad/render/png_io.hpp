@@ -15,6 +15,11 @@ namespace skidpad {
 // zlib too). Throws std::runtime_error on failure.
 void encode_png(const Image& image, std::vector<unsigned char>& out);
 
+// The same from rows already laid out as PNG scanlines (each row a filter-type byte, then
+// its 3 * width bytes), deflated at libdeflate's `level` (0-12).
+void encode_png_scanlines(const unsigned char* scanlines, int width, int height, int level,
+                          std::vector<unsigned char>& out);
+
 // Decodes a PNG file of any colour type to 8-bit RGB (alpha dropped, grey and palette
 // expanded). Throws std::runtime_error naming the file if it is missing or not a valid PNG.
 Image read_png(const std::filesystem::path& file);
