@@ -1,5 +1,5 @@
 // A whole `skidpad run` process (start, model, closed loop, log.csv streamed, metrics,
-// figure.dat and gnuplot's figure.png) of scenarios/paper-circle.toml on the MuJoCo plant,
+// figure.dat, figure.gp and figure.png) of scenarios/paper-circle.toml on the MuJoCo plant,
 // against bare mj_step on the same compiled model for the same steps (the 0.5 s rest and
 // the run): BM_BarePhysics rolls the robot under a constant torque, BM_ReplayPhysics replays
 // the run's own controls (run_replay.hpp: the run's states, so its solver work). Counters:

@@ -102,8 +102,10 @@ int run_command(const RunOptions& o) {
   }
   RunOutcome run;
   try {
-    LogTee sinks{&*writer, recorder ? &*recorder : nullptr};
+    LogThread log(*writer);  // the log, metrics and figure data on another core
+    LogTee sinks{&log, recorder ? &*recorder : nullptr};
     run = simulate(scenario, sinks, recorder ? recorder->hooks() : RunHooks{});
+    log.finish();
     if (recorder) recorder->finish();
   } catch (const RenderWriteError& e) {
     throw OutputError(e.what());
