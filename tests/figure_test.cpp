@@ -1,6 +1,6 @@
 // The figure drawn from decimated data against the same figure drawn from every sample of
 // the log: a chattering MuJoCo run whose w~ and torque panels are filled by switching; the
-// gnuplot script drawing the same data; gnuplot started ahead of its script.
+// gnuplot script drawing the same data; run_gnuplot.
 #include "skidpad/app/figure.hpp"
 
 #include <gtest/gtest.h>
@@ -83,27 +83,23 @@ TEST(FigureData, TheGnuplotScriptDrawsTheData) {
   EXPECT_EQ(data.chart("test").panels.size(), 6u);
 }
 
-// gnuplot started ahead of its script draws it into the working directory; a script that
-// fails, a gnuplot not on PATH and one never asked to draw all end without a figure or a hang.
-TEST(GnuplotProcess, DrawsAScriptGivenLaterAndFailsLikeRunGnuplot) {
+// gnuplot draws a script in its directory; a script that fails and a gnuplot not on PATH
+// end without a figure.
+TEST(RunGnuplot, DrawsAScriptAndFailsWithoutAFigure) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   const test::ScratchDir dir;
   std::ofstream(dir.path() / "ok.gp") << "set terminal pngcairo size 200,100\n"
                                          "set output 'ok.png'\nplot x\n";
-  std::ofstream(dir.path() / "bad.gp") << "plot no_such_function(x)\n";
-  GnuplotProcess ok(dir.path());
-  GnuplotProcess bad(dir.path());
-  EXPECT_TRUE(ok.draw({"ok.gp"}));
+  std::ofstream(dir.path() / "bad.gp") << "set output 'bad.png'\nplot no_such_function(x)\n";
+  EXPECT_TRUE(run_gnuplot(dir.path(), "ok.gp"));
   const Image png = read_png(dir.path() / "ok.png");
   EXPECT_EQ(png.width, 200);
   EXPECT_EQ(png.height, 100);
-  EXPECT_FALSE(bad.draw({"bad.gp"}));
-  { GnuplotProcess unused(dir.path()); }  // stopped, not waited for forever
+  EXPECT_FALSE(run_gnuplot(dir.path(), "bad.gp"));
   const std::string path = std::getenv("PATH");
   ::setenv("PATH", dir.path().c_str(), 1);  // no gnuplot there
-  GnuplotProcess missing(dir.path());
+  EXPECT_FALSE(run_gnuplot(dir.path(), "ok.gp"));
   ::setenv("PATH", path.c_str(), 1);
-  EXPECT_FALSE(missing.draw({"ok.gp"}));
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ Chart one_panel(Series s, bool equal) {
 }
 
 TEST(DrawChart, EqualAxesKeepACircleRound) {
-  Series circle{"", {}, {}};  // untitled: no key
+  Series circle;  // untitled: no key
   for (int k = 0; k <= 400; ++k) {
     const double a = 2.0 * M_PI * k / 400;
     circle.x.push_back(5.0 + 2.0 * std::cos(a));
@@ -111,7 +111,8 @@ TEST(DrawChart, EqualAxesKeepACircleRound) {
 TEST(DrawChart, ACurveSpansItsPanelAndTheSameChartDrawsTheSamePixels) {
   // A ramp over the whole x range from the lowest to the highest y: the ink spans the plot
   // box, from its bottom-left to its top-right corner.
-  Series ramp{"", {0.0, 10.0}, {-2.0, 2.0}};
+  Series ramp;
+  ramp.x = {0.0, 10.0}, ramp.y = {-2.0, 2.0};
   Chart c = one_panel(ramp, false);
   c.panels.push_back(c.panels[0]);  // a second panel: drawn on another thread
   const Canvas a = draw_chart(c, font()), b = draw_chart(c, font());

@@ -74,6 +74,34 @@ TEST(SweepBasin, FigureTicksTheValuesAsGivenAndShadesConvergence) {
   EXPECT_EQ(gp.find("$not3 using"), std::string::npos);
 }
 
+TEST(SweepBasin, ChartHasACellPerStartColouredByStatus) {
+  const SweepGrid g = grid();
+  const Basin b = make_basin(g, rows(g));
+  const Chart c = basin_figure_chart(b);
+  EXPECT_EQ(c.columns, 2);
+  ASSERT_EQ(c.panels.size(), b.panels.size());
+  for (std::size_t i = 0; i < b.panels.size(); ++i) {
+    const Panel& p = c.panels[i];
+    EXPECT_EQ(p.cells.size(), b.panels[i].cells.size());
+    ASSERT_TRUE(p.colour_bar.has_value());
+    EXPECT_DOUBLE_EQ(p.colour_bar->hi, 3.0);  // the slowest: 1 + 2 s
+    EXPECT_EQ(p.swatches.size(), 5u);
+    EXPECT_EQ(p.x_ticks.size(), 3u);
+    EXPECT_EQ(p.x_ticks[0].label, "-0.5");
+    for (std::size_t k = 0; k < p.cells.size(); ++k) {
+      const BasinCell& cell = b.panels[i].cells[k];
+      EXPECT_DOUBLE_EQ(p.cells[k].x0, cell.x - 0.5);
+      // ok cells are green (g the largest channel); lost_tracking's is orange (#e69f00).
+      const Rgb rgb = p.cells[k].colour;
+      if (cell.status == Status::ok) {
+        EXPECT_GT(rgb.g, std::max(rgb.r, rgb.b));
+      } else if (cell.status == Status::lost_tracking) {
+        EXPECT_EQ(rgb.r, 0xe6);
+      }
+    }
+  }
+}
+
 TEST(SweepBasin, LongValuesAreTickedToFourDigitsAndAtMostFiveLabels) {
   // initial.theta=-1.5707963267948966:1.5707963267948966:9 as a user writes pi/2.
   const SweepGrid g({0.8}, {{"controller.type", {"cascade"}},

@@ -233,8 +233,7 @@ TEST_F(SweepCli, PaperPlantBasinMapOverTwoInitialKeys) {
   const std::string gp = slurp(d / "basin.gp");
   EXPECT_NE(gp.find("set xtics ('0' 0, '0.3' 1, '0.6' 2)"), std::string::npos) << gp;
   EXPECT_NE(gp.find("'kanayama: "), std::string::npos) << gp;
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0)
-    EXPECT_EQ(slurp(d / "basin.png").rfind("\x89PNG", 0), 0u);
+  EXPECT_EQ(slurp(d / "basin.png").rfind("\x89PNG", 0), 0u);  // drawn by skidpad
   const nlohmann::json r = nlohmann::json::parse(slurp(d / "results.json"));
   EXPECT_FALSE(r.contains("critical"));
   EXPECT_EQ(r["arguments"]["plant"], "paper");

@@ -2,13 +2,11 @@
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <csignal>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -182,7 +180,10 @@ Chart FigureData::chart(const std::string& title) const {
     skidpad::Panel& out = c.panels.emplace_back();
     out.title = p.title, out.xlabel = p.xlabel, out.ylabel = p.ylabel;
     out.equal_axes = p.path && equal_axes();
-    for (const std::size_t k : p.curves) out.series.push_back({curves_[k].title, kept_x_[k], kept_y_[k]});
+    for (const std::size_t k : p.curves) {
+      Series& s = out.series.emplace_back();
+      s.title = curves_[k].title, s.x = kept_x_[k], s.y = kept_y_[k];
+    }
   }
   return c;
 }
@@ -245,81 +246,30 @@ void warn_no_gnuplot() {
 }  // namespace
 
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& script) {
-  return GnuplotProcess(dir).draw({script});
-}
-
-GnuplotProcess::GnuplotProcess(const std::filesystem::path& dir) : dir_(dir) {
-  // A socket, not a pipe, for its standard input: send(MSG_NOSIGNAL) to a gnuplot that has
-  // died fails with EPIPE instead of raising SIGPIPE.
-  int ends[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) {
-    spawn_error_ = errno;
-    return;
-  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, ends[1], STDIN_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addchdir_np(&actions, dir_.c_str());
-  char name[] = "gnuplot";
-  char* argv[] = {name, nullptr};
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  std::string name = "gnuplot", file = script;
+  char* argv[] = {name.data(), file.data(), nullptr};
   pid_t pid = -1;
-  spawn_error_ = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  const int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);
-  ::close(ends[1]);
-  if (spawn_error_ != 0) {
-    ::close(ends[0]);
-    return;
-  }
-  pid_ = pid;
-  input_ = ends[0];
-  // A throw-away plot: pngcairo's fonts are loaded once per process.
-  send("set terminal pngcairo font 'Sans,10' noenhanced\nset output '/dev/null'\n"
-       "plot 0 notitle\nset output\nreset\n");
-}
-
-GnuplotProcess::~GnuplotProcess() {
-  if (input_ >= 0) ::close(input_);
-  if (pid_ > 0) {
-    ::kill(pid_, SIGTERM);
-    ::waitpid(pid_, nullptr, 0);
-  }
-}
-
-bool GnuplotProcess::send(const std::string& text) {
-  for (std::size_t done = 0; done < text.size();) {
-    const ssize_t n = ::send(input_, text.data() + done, text.size() - done, MSG_NOSIGNAL);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-bool GnuplotProcess::draw(const std::vector<std::string>& scripts) {
-  if (pid_ < 0) {
-    if (spawn_error_ == ENOENT) {
-      warn_no_gnuplot();
-    } else {
-      std::cerr << "skidpad: cannot start gnuplot (" << std::strerror(spawn_error_) << ")\n";
-    }
+  if (error == ENOENT) {
+    warn_no_gnuplot();
     return false;
   }
-  std::string commands, names;
-  for (const std::string& script : scripts) {
-    commands += (commands.empty() ? "" : "reset\n") + ("load " + quote(script) + "\n");
-    names += (names.empty() ? "" : ", ") + (dir_ / script).string();
+  if (error != 0) {
+    std::cerr << "skidpad: cannot start gnuplot (" << std::strerror(error) << ")\n";
+    return false;
   }
-  const bool sent = send(commands);
-  ::close(input_);  // end of its input: gnuplot exits once the script is drawn
-  input_ = -1;
   int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  pid_ = -1;
-  if (!sent || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::cerr << "skidpad: gnuplot failed on " << names << "\n";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "skidpad: gnuplot failed on " << (dir / script).string() << "\n";
     return false;
   }
   return true;

@@ -428,10 +428,6 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
            << (p.shard ? "shard " + p.shard->text() + ", " : std::string()) << todo.size()
            << " grid runs to do, " << store.rows().size() << " rows done before, " << p.jobs
            << " workers\n";
-  // Started now, gnuplot loads its fonts while the rows run (on another core if there is one)
-  // and only draws at the end.
-  std::optional<GnuplotProcess> gnuplot;
-  if (!p.shard && (!p.paper || has_basin(p.grid))) gnuplot.emplace(p.out);
   if (!todo.empty()) {
     ProgressBar grid_bar(ProgressStyle::runs("grid"), todo.size(), progress, tty);
     run_rows(p, store, todo, grid_bar);
@@ -473,24 +469,23 @@ SweepReport execute(const Plan& p, SweepStore& store, std::ostream& progress, bo
                      " rows; mu* comes from `skidpad merge` over every shard's directory\n";
     return report;
   }
-  std::vector<std::string> figures;
+  std::vector<std::pair<std::string, Chart>> figures;  // each also as a gnuplot script
   if (!p.paper) {  // against friction
     const std::vector<SweepSeries> s = series(p, rows, criticals);
     store.write_file("sweep.gp", sweep_figure_script(s, p.tol, "sweep.png"));
     store.write_file("slip.gp", slip_figure_script(s, "slip.png"));
-    figures = {"sweep", "slip"};
+    figures.emplace_back("sweep", sweep_figure_chart(s, p.tol));
+    figures.emplace_back("slip", slip_figure_chart(s));
     if (!basin) report.summary = summary_table(p, criticals);  // a basin has one group a start
   }
   if (basin) {
     store.write_file("basin.gp", basin_figure_script(*basin, "basin.png"));
-    figures.push_back("basin");
+    figures.emplace_back("basin", basin_figure_chart(*basin));
     report.summary += basin_summary(*basin);
   }
-  for (const std::string& f : figures) report.files.push_back(f + ".gp");
-  std::vector<std::string> scripts;  // one gnuplot process draws them all
-  for (const std::string& f : figures) scripts.push_back(f + ".gp");
-  if (!figures.empty() && gnuplot && gnuplot->draw(scripts))
-    for (const std::string& f : figures) report.files.push_back(f + ".png");
+  for (const auto& f : figures) report.files.push_back(f.first + ".gp");
+  for (const auto& [name, chart] : figures)
+    if (write_chart_png(p.out / (name + ".png"), chart)) report.files.push_back(name + ".png");
   return report;
 }
 

@@ -69,10 +69,10 @@ void header(std::ostream& gp, const std::string& png, int width, int height) {
 // Fill colours of the statuses other than ok (Okabe-Ito), in Status order from lost_tracking.
 const char* const basin_colours[] = {"#e69f00", "#cc79a7", "#d55e00", "#555555"};
 
-// "set xtics ('-1.2' 0, '-0.6' 2, ...)": the values as given at their cell indices, at most
-// about ten labelled; numbers written with more than 6 characters are shown to 4 digits, and
-// then at most about five are labelled, so that the labels fit a panel.
-std::string tics(const char* axis, const std::vector<std::string>& values) {
+// The values as given at their cell indices, at most about ten labelled; numbers written
+// with more than 6 characters are shown to 4 digits, and then at most about five are
+// labelled, so that the labels fit a panel.
+std::vector<Tick> index_ticks(const std::vector<std::string>& values) {
   std::vector<std::string> labels;
   bool long_labels = false;
   for (const std::string& v : values) {
@@ -84,9 +84,19 @@ std::string tics(const char* axis, const std::vector<std::string>& values) {
   }
   const std::size_t most = long_labels ? 5 : 10;
   const std::size_t every = (values.size() + most - 1) / most;
+  std::vector<Tick> t;
+  for (std::size_t i = 0; i < values.size(); i += every) t.push_back({static_cast<double>(i), labels[i]});
+  return t;
+}
+
+// "set xtics ('-1.2' 0, '-0.6' 2, ...)"
+std::string tics(const char* axis, const std::vector<std::string>& values) {
   std::string t = std::string("set ") + axis + "tics (";
-  for (std::size_t i = 0; i < values.size(); i += every)
-    t += (i ? ", " : "") + quote(labels[i]) + " " + std::to_string(i);
+  bool first = true;
+  for (const Tick& k : index_ticks(values)) {
+    t += (first ? "" : ", ") + quote(k.label) + " " + std::to_string(static_cast<std::size_t>(k.at));
+    first = false;
+  }
   return t + ")\n";
 }
 
@@ -99,7 +109,101 @@ void plot(std::ostream& gp, const std::vector<SweepSeries>& series, int column) 
   gp << "\n";
 }
 
+// Against friction: one series a group, points filled where the run passes, mu_req marked.
+Panel friction_panel(const std::vector<SweepSeries>& series,
+                     std::vector<std::optional<double>> SweepSeries::*values, std::string title,
+                     std::string ylabel) {
+  Panel p;
+  p.title = std::move(title), p.xlabel = "wheel-ground friction mu [-]", p.ylabel = std::move(ylabel);
+  p.key_inside = true;
+  std::set<double> seen;
+  for (const SweepSeries& g : series) {
+    Series& s = p.series.emplace_back();
+    s.title = g.title;
+    s.x = g.mu;
+    for (std::size_t k = 0; k < g.mu.size(); ++k) {
+      const std::optional<double>& v = (g.*values)[k];
+      s.y.push_back(v ? *v : NAN);
+      s.hollow.push_back(!g.passes[k]);
+    }
+    if (g.mu_req && seen.insert(*g.mu_req).second)
+      p.rules.push_back({true, *g.mu_req, "mu_req " + short_number(*g.mu_req), {0, 0, 0}, 2.0});
+  }
+  return p;
+}
+
 }  // namespace
+
+Chart sweep_figure_chart(const std::vector<SweepSeries>& series, double tol) {
+  Chart c;
+  c.columns = 1, c.panel_width = 1000, c.panel_height = 624;
+  Panel p = friction_panel(series, &SweepSeries::rms_pos,
+                           "tracking error after settling against friction (open points: run not ok)",
+                           "RMS position error of M [m]");
+  p.log_y = true;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (!series[i].mu_star) continue;
+    Rule r{true, *series[i].mu_star, "mu* " + short_number(*series[i].mu_star),
+           line_colour(i), 1.5, true, 0.96 - 0.05 * static_cast<double>(i % 10)};
+    p.rules.push_back(r);
+  }
+  p.rules.push_back({false, tol, "tol " + number_text(tol) + " m", {102, 102, 102}, 1.0, true, 0.01});
+  c.panels.push_back(std::move(p));
+  return c;
+}
+
+Chart slip_figure_chart(const std::vector<SweepSeries>& series) {
+  Chart c;
+  c.title = "peak slip against friction";
+  c.columns = 2, c.panel_width = 700, c.panel_height = 524;
+  c.panels.push_back(friction_panel(series, &SweepSeries::peak_slip_lat, "lateral slip of N",
+                                    "peak |v_x| [m/s]"));
+  c.panels.push_back(friction_panel(series, &SweepSeries::peak_slip_ratio, "wheel slip ratio",
+                                    "peak |slip ratio| [-]"));
+  return c;
+}
+
+Chart basin_figure_chart(const Basin& basin) {
+  double t_max = 0.0;  // the colour bar spans the slowest convergence
+  for (const BasinPanel& p : basin.panels)
+    for (const BasinCell& c : p.cells)
+      if (c.status == Status::ok && c.convergence_time) t_max = std::max(t_max, *c.convergence_time);
+  if (t_max <= 0.0) t_max = 1.0;
+  const Rgb fast{199, 233, 192}, slow{0, 68, 27};  // '#c7e9c0' to '#00441b'
+  const auto hex = [](const char* c) {
+    const unsigned long v = std::stoul(c + 1, nullptr, 16);
+    return Rgb{static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 8),
+               static_cast<unsigned char>(v)};
+  };
+  Chart c;
+  c.title = "basin of attraction: a cell per start, green converges (darker: later), other "
+            "colours say why not";
+  c.columns = static_cast<int>(basin.columns), c.panel_width = 560, c.panel_height = 420;
+  for (const BasinPanel& bp : basin.panels) {
+    Panel& p = c.panels.emplace_back();
+    p.title = bp.title(), p.xlabel = basin.x.key, p.ylabel = basin.y.key;
+    p.x_range = {-0.5, static_cast<double>(basin.x.values.size()) - 0.5};
+    p.y_range = {-0.5, static_cast<double>(basin.y.values.size()) - 0.5};
+    p.x_ticks = index_ticks(basin.x.values), p.y_ticks = index_ticks(basin.y.values);
+    for (const BasinCell& cell : bp.cells) {
+      Rgb colour = hex(basin_colours[std::max(0, static_cast<int>(cell.status) - 1) % 4]);
+      if (cell.status == Status::ok) {
+        const double f = std::clamp(cell.convergence_time.value_or(0.0) / t_max, 0.0, 1.0);
+        const auto mix = [f](unsigned char a, unsigned char b) {
+          return static_cast<unsigned char>(std::lround(a + (b - a) * f));
+        };
+        colour = {mix(fast.r, slow.r), mix(fast.g, slow.g), mix(fast.b, slow.b)};
+      }
+      const double x = static_cast<double>(cell.x), y = static_cast<double>(cell.y);
+      p.cells.push_back({x - 0.5, y - 0.5, x + 0.5, y + 0.5, colour});
+    }
+    p.swatches.emplace_back("ok", hex("#41ab5d"));
+    for (int st = 0; st < 4; ++st)
+      p.swatches.emplace_back(status_name(static_cast<Status>(st + 1)), hex(basin_colours[st]));
+    p.colour_bar = ColourBar{0.0, t_max, fast, slow, "convergence time [s]"};
+  }
+  return c;
+}
 
 std::string sweep_figure_script(const std::vector<SweepSeries>& series, double tol,
                                 const std::string& png) {

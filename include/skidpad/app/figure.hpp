@@ -90,32 +90,8 @@ class FigureData final : public LogSink {
 // figure is optional, the run's data is not. Throws std::runtime_error on a failed write.
 bool write_chart_png(const std::filesystem::path& png, const Chart& chart);
 
-// Runs gnuplot on `script` in `dir` (a GnuplotProcess drawing at once). False (and a line on
-// stderr) when gnuplot is missing or fails: the figure is optional, the run's data is not.
+// Runs gnuplot on `script` in `dir` (its working directory) and waits for it. False, with a
+// line on stderr (once a process for a missing gnuplot), when gnuplot is missing or fails.
 bool run_gnuplot(const std::filesystem::path& dir, const std::string& script);
-
-// A gnuplot started before its script exists: it starts and loads pngcairo's fonts (about
-// 0.1 s) on the other core while the run goes, then draw() has it load the script. draw()
-// returns false, with a line on stderr (once for a missing gnuplot), when gnuplot is missing
-// or fails.
-class GnuplotProcess {
- public:
-  explicit GnuplotProcess(const std::filesystem::path& dir);  // gnuplot's working directory
-  ~GnuplotProcess();  // stops a gnuplot that was not asked to draw
-  GnuplotProcess(const GnuplotProcess&) = delete;
-  GnuplotProcess& operator=(const GnuplotProcess&) = delete;
-
-  // Runs the scripts, files in dir, in order (a reset between two), and waits for gnuplot
-  // to exit. Once only.
-  bool draw(const std::vector<std::string>& scripts);
-
- private:
-  bool send(const std::string& text);
-
-  std::filesystem::path dir_;
-  int pid_ = -1;    // gnuplot, or -1
-  int input_ = -1;  // our end of its standard input
-  int spawn_error_ = 0;  // errno of a failed start
-};
 
 }  // namespace skidpad

@@ -1,12 +1,14 @@
 #pragma once
-// A sweep's figures as gnuplot scripts that carry their data (run them with app/figure's
-// run_gnuplot): sweep.png, tracking error against friction per group with mu_req and each
-// mu* marked; slip.png, peak slip against friction; basin.png, the basin-of-attraction map.
+// A sweep's figures, as charts skidpad draws (plot/) and as gnuplot scripts that carry their
+// data (for restyling; run them with app/figure's run_gnuplot): sweep.png, tracking error
+// against friction per group with mu_req and each mu* marked; slip.png, peak slip against
+// friction; basin.png, the basin-of-attraction map.
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "skidpad/plot/chart.hpp"
 #include "skidpad/study/sweep_basin.hpp"
 
 namespace skidpad {
@@ -34,5 +36,10 @@ std::string slip_figure_script(const std::vector<SweepSeries>& series, const std
 // coloured by status, the converging (ok) ones shaded by convergence time (darker: slower,
 // the colour box), the axes ticked with the values as given.
 std::string basin_figure_script(const Basin& basin, const std::string& png);
+
+// The same figures as charts.
+Chart sweep_figure_chart(const std::vector<SweepSeries>& series, double tol);
+Chart slip_figure_chart(const std::vector<SweepSeries>& series);
+Chart basin_figure_chart(const Basin& basin);
 
 }  // namespace skidpad
