@@ -98,9 +98,7 @@ TEST_F(Compare, PaperPlantWritesOneRowAControllerAndTheRunsFiles) {
   EXPECT_EQ(test::slurp(out / "compare.md").find("torque"), std::string::npos);
   EXPECT_NE(o.out.find("| qc3 | ok |"), std::string::npos) << o.out;  // the table, printed
   EXPECT_TRUE(fs::exists(out / "compare.gp"));
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    EXPECT_TRUE(is_png(out / "compare.png"));
-  }
+  EXPECT_TRUE(is_png(out / "compare.png"));  // drawn by skidpad
 }
 
 TEST_F(Compare, MujocoPlantAddsTheTorqueFigures) {

@@ -84,14 +84,20 @@ Layout layout(const Panel& p, PixelBox cell, PixelBox box) {
   Layout l;
   l.cell = cell, l.box = box, l.log_y = p.log_y;
   const int w = box.x1 - box.x0, h = box.y1 - box.y0;
+  const auto to_axis = [&](double v) { return p.log_y ? (v > 0.0 ? std::log10(v) : NAN) : v; };
   Range rx, ry;
-  for (const Series& s : p.series) {
-    for (const double v : s.x) rx.add(v);
-    for (const double v : s.y) ry.add(p.log_y ? (v > 0.0 ? std::log10(v) : NAN) : v);
-  }
+  for (const Series& s : p.series)
+    for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+      rx.add(s.x[k]);
+      if (!p.x_range || (s.x[k] >= p.x_range->first && s.x[k] <= p.x_range->second))
+        ry.add(to_axis(s.y[k]));
+    }
   for (const Cell& c : p.cells) rx.add(c.x0), rx.add(c.x1), ry.add(c.y0), ry.add(c.y1);
+  if (p.y_floor) ry.lo = std::max(ry.lo, to_axis(*p.y_floor)), ry.hi = std::max(ry.hi, ry.lo);
   if (p.x_range) {
-    l.x = {p.x_range->first, p.x_range->second, 1.0}, l.x_ticks = p.x_ticks;
+    l.x = {p.x_range->first, p.x_range->second,
+           nice_axis(p.x_range->first, p.x_range->second, std::max(2, w / 60)).step};
+    l.x_ticks = p.x_ticks;
   } else {
     l.x = nice_axis(rx.lo, rx.hi, std::max(2, w / 60));
   }
@@ -105,7 +111,7 @@ Layout layout(const Panel& p, PixelBox cell, PixelBox box) {
     const double scale = std::max((l.x.hi - l.x.lo) / w, (l.y.hi - l.y.lo) / h);  // [unit/px]
     widen(l.x, scale * w), widen(l.y, scale * h);
   }
-  if (!p.x_range) l.x_ticks = round_ticks(l.x, false);
+  if (!p.x_range || p.x_ticks.empty()) l.x_ticks = round_ticks(l.x, false);
   if (!p.y_range) l.y_ticks = round_ticks(l.y, p.log_y);
   return l;
 }

@@ -176,11 +176,71 @@ std::string compare_csv(const std::vector<CompareRow>& rows) {
   return csv.str();
 }
 
+namespace {
+
+// Okabe-Ito colours, one a row in every panel.
+const char* const colours[] = {"#d55e00", "#009e73", "#0072b2", "#e69f00", "#cc79a7", "#000000"};
+
+// One second from the settling time, within the run [s].
+std::pair<double, double> zoom(const Scenario& scenario) {
+  const double T = scenario.simulation.duration;
+  const double from = std::max(0.0, std::min(scenario.metrics.settle_time, T - 1.0));
+  return {from, std::min(from + 1.0, T)};
+}
+
+}  // namespace
+
+CompareCurves compare_curves(const RunLog& log) {
+  CompareCurves c;
+  c.t = log.column("t_s");
+  const std::vector<double> x = log.column("x_err_m"), y = log.column("y_err_m"),
+                            theta = log.column("theta_err_rad");
+  for (std::size_t k = 0; k < c.t.size(); ++k) {
+    c.position.push_back(std::hypot(x[k], y[k]));
+    c.heading.push_back(std::abs(theta[k]));
+  }
+  c.input = log.index("tau_left_Nm") >= 0 ? log.column("tau_left_Nm") : log.column("w1_tilde_mps3");
+  return c;
+}
+
+Chart compare_figure_chart(const std::vector<CompareRow>& rows,
+                           const std::vector<CompareCurves>& curves, const Scenario& scenario,
+                           bool has_torque) {
+  const std::string input = has_torque ? "left wheel torque" : "w~1";
+  Chart c;
+  c.title = scenario.name + " on the " + plant_name(scenario) + " plant: the controllers compared";
+  c.columns = 2, c.panel_width = 500, c.panel_height = 337;
+  const auto panel = [&](std::string title, std::string ylabel,
+                         std::vector<double> CompareCurves::*y, bool key) {
+    Panel p;
+    p.title = std::move(title), p.xlabel = "t [s]", p.ylabel = std::move(ylabel);
+    p.key_inside = true;
+    for (std::size_t i = 0; i < rows.size() && i < curves.size(); ++i) {
+      if ((curves[i].*y).empty()) continue;
+      Series& s = p.series.emplace_back();
+      if (key) s.title = rows[i].controller;
+      s.x = curves[i].t, s.y = curves[i].*y;
+      const unsigned long hex = std::stoul(colours[i % std::size(colours)] + 1, nullptr, 16);
+      s.colour = Rgb{static_cast<unsigned char>(hex >> 16), static_cast<unsigned char>(hex >> 8),
+                     static_cast<unsigned char>(hex)};
+    }
+    return p;
+  };
+  Panel a = panel("(a) position error |M - M_r|", "[m]", &CompareCurves::position, true);
+  Panel b = panel("(b) heading error |theta~|", "[rad]", &CompareCurves::heading, false);
+  a.log_y = b.log_y = true;
+  a.y_floor = b.y_floor = 1e-6;
+  const std::string unit = has_torque ? "[N m]" : "[m/s^3]";
+  Panel in = panel("(c) " + input, unit, &CompareCurves::input, false);
+  Panel zoomed = panel("(d) " + input + ", one second after settling", unit, &CompareCurves::input, false);
+  zoomed.x_range = zoom(scenario);
+  c.panels = {std::move(a), std::move(b), std::move(in), std::move(zoomed)};
+  return c;
+}
+
 std::string compare_figure_script(const std::vector<CompareRow>& rows, const Scenario& scenario,
                                   bool has_torque, const std::string& png) {
   auto csv = [](const CompareRow& r) { return quote(r.controller + "/log.csv"); };
-  // Okabe-Ito colours, one a row in every panel.
-  static const char* colours[] = {"#d55e00", "#009e73", "#0072b2", "#e69f00", "#cc79a7", "#000000"};
   // One curve a row (only rows with w~ when w~ is drawn).
   auto plot = [&](const std::string& y, bool needs_w_tilde) {
     std::ostringstream p;
@@ -198,10 +258,7 @@ std::string compare_figure_script(const std::vector<CompareRow>& rows, const Sce
   const std::string input = has_torque ? "left wheel torque" : "w~1";
   const std::string input_y = has_torque ? "column(\"tau_left_Nm\")" : "column(\"w1_tilde_mps3\")";
   const std::string input_unit = has_torque ? "[N m]" : "[m/s^3]";
-  // One second from the settling time, within the run.
-  const double T = scenario.simulation.duration,
-               zoom0 = std::max(0.0, std::min(scenario.metrics.settle_time, T - 1.0)),
-               zoom1 = std::min(zoom0 + 1.0, T);
+  const auto [zoom0, zoom1] = zoom(scenario);
   std::ostringstream gp;
   gp << "# skidpad compare figure: edit and run `gnuplot compare.gp` in this directory.\n"
      << "set terminal pngcairo size 1000,700 font 'Sans,9' noenhanced\n"
@@ -253,8 +310,10 @@ CompareReport run_compare(const CompareOptions& o) {
     throw CompareWriteError(e.what());
   }
   bool has_torque = false;
+  std::vector<CompareCurves> curves;
   for (std::size_t i = 0; i < types.size(); ++i) {
     const RunResult run = simulate(scenarios[i]);
+    curves.push_back(compare_curves(run.log));
     CompareRow row;
     row.controller = types[i];
     row.has_w_tilde = run.log.index("w1_mps3") >= 0;
@@ -273,7 +332,12 @@ CompareReport run_compare(const CompareOptions& o) {
   write_file(dir->path() / "compare.csv", compare_csv(report.rows));
   write_file(dir->path() / "compare.gp",
              compare_figure_script(report.rows, scenarios.front(), has_torque, "compare.png"));
-  run_gnuplot(dir->path(), "compare.gp");
+  try {
+    write_chart_png(dir->path() / "compare.png",
+                    compare_figure_chart(report.rows, curves, scenarios.front(), has_torque));
+  } catch (const std::runtime_error& e) {
+    throw CompareWriteError(e.what());
+  }
   try {
     dir->commit();
   } catch (const std::runtime_error& e) {

@@ -58,10 +58,12 @@ struct Panel {
   bool key_inside = false;  // the key in the box's top-right corner, else beside the box
   std::vector<Rule> rules;
   std::vector<Cell> cells;
-  // Fixed axes with the ticks given (a map's cells by index), instead of the data's range
-  // widened to round ticks.
+  // Fixed axes, with the ticks given (a map's cells by index) or else round ones inside,
+  // instead of the data's range widened to round ticks; y is then fitted to the points
+  // within the x range. y_floor: the lowest y shown (a log scale's floor).
   std::optional<std::pair<double, double>> x_range, y_range;
   std::vector<Tick> x_ticks, y_ticks;
+  std::optional<double> y_floor;
   std::vector<std::pair<std::string, Rgb>> swatches;  // key entries as filled squares
   std::optional<ColourBar> colour_bar;
 };

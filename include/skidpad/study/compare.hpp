@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "skidpad/app/metrics.hpp"
+#include "skidpad/app/run_log.hpp"
 #include "skidpad/app/scenario.hpp"
+#include "skidpad/plot/chart.hpp"
 
 namespace skidpad {
 
@@ -62,6 +64,20 @@ std::string compare_markdown(const std::vector<CompareRow>& rows, const Scenario
 // compare.csv: a header of "quantity_unit" names, then one line a controller; absent
 // figures are empty fields.
 std::string compare_csv(const std::vector<CompareRow>& rows);
+
+// What compare.png draws of a run, one value a logged sample.
+struct CompareCurves {
+  std::vector<double> t;         // [s]
+  std::vector<double> position;  // |M - M_r| [m]
+  std::vector<double> heading;   // |theta~| [rad]
+  std::vector<double> input;     // the left wheel torque [N m], or else w~1 [m/s^3]; empty: none
+};
+CompareCurves compare_curves(const RunLog& log);
+
+// compare.png as a chart, curves[i] of rows[i]: the panels of compare_figure_script.
+Chart compare_figure_chart(const std::vector<CompareRow>& rows,
+                           const std::vector<CompareCurves>& curves, const Scenario& scenario,
+                           bool has_torque);
 
 // compare.gp, reading <controller>/log.csv for each row and drawing `png` (1000 x 700):
 // (a) |M - M_r| and (b) |theta~| on log scales, (c) the left wheel torque (or w~1 where the
