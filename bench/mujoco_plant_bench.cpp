@@ -16,11 +16,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cstdio>
-#include <exception>
 #include <string>
-#include <string_view>
 
+#include "loop_main.hpp"
 #include "run_replay.hpp"
 #include "skidpad/app/run.hpp"
 #include "skidpad/app/scenario_io.hpp"
@@ -201,16 +199,5 @@ int run_once(const std::string& which) {
 // --toggle-collect='*_loop*' <this> --loop=lab` (for replay-oracle, whose recording runs
 // plant_loop, --toggle-collect='*replay_loop*').
 int main(int argc, char** argv) {
-  const std::string_view loop = "--loop=";
-  if (argc == 2 && std::string_view(argv[1]).starts_with(loop)) try {
-      return skidpad::run_once(argv[1] + loop.size());
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "mujoco_plant_bench: --loop: %s\n", e.what());
-      return 2;
-    }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return skidpad::bench::loop_main(argc, argv, "mujoco_plant_bench", skidpad::run_once);
 }

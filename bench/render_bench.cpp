@@ -5,19 +5,27 @@
 // Render: the Renderer alone (what the decor and the overlay cost, no PNG).
 // Bare: mjv_updateScene + mjr_render + mjr_readPixels with the same model, size, camera
 // and quality. All at fast quality; "frames" as a rate is frames per second of wall time.
-// The goal: Full at >= 90 % of Bare's rate on 2 cores. On a shared machine run with
-// --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true and compare medians.
+// The goal: Full at >= 95 % of Bare's rate at 640x480 and >= 90 % at 1280x720 on 2 cores.
+// Run with --benchmark_repetitions=8 --benchmark_enable_random_interleaving=true and take
+// the median of the rounds' ratios. Instruction counts, which load does not move: --loop
+// (main).
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "loop_main.hpp"
 #include "skidpad/core/frames.hpp"
 #include "skidpad/mujoco/model_io.hpp"
 #include "skidpad/render/frame_writer.hpp"
+#include "skidpad/render/png_io.hpp"
 #include "skidpad/render/renderer.hpp"
 
 namespace skidpad {
@@ -82,6 +90,73 @@ RenderConfig config(const benchmark::State& state) {
   return c;
 }
 
+// mjv_updateScene + mjr_render + mjr_readPixels, as the Renderer would without its decor.
+struct Bare {
+  GlContext context;
+  mjvScene scn;
+  mjvOption option;
+  mjvCamera camera;
+
+  Bare(const mjModel* m, const RenderConfig& c)
+      : context(m, c.width, c.height, 0, mjFONTSCALE_150) {
+    mjv_defaultScene(&scn);
+    mjv_makeScene(m, &scn, 1000);
+    scn.flags[mjRND_SHADOW] = 0;
+    scn.flags[mjRND_REFLECTION] = 0;
+    mjv_defaultOption(&option);
+    mjv_defaultCamera(&camera);
+    camera.distance = 4.0;  // as the follow camera
+    camera.elevation = -25.0;
+  }
+  ~Bare() { mjv_freeScene(&scn); }
+  Bare(const Bare&) = delete;
+  Bare& operator=(const Bare&) = delete;
+
+  void render(const mjModel* m, mjData* d, const FrameInfo& info, Image& image) {
+    camera.lookat[0] = info.p_WM.x();
+    camera.lookat[1] = info.p_WM.y();
+    camera.lookat[2] = 0.3;
+    camera.azimuth = info.theta * 180.0 / 3.141592653589793 + 115.0;
+    mjv_updateScene(m, d, &option, nullptr, &camera, mjCAT_ALL, &scn);
+    mjr_render(context.viewport(), &scn, context.con());
+    context.read_pixels(image);
+  }
+};
+
+// The timed loops (a batch of frames each), out of line so that callgrind can count their
+// instructions alone (main).
+[[gnu::noinline]] void bare_loop(Bare& bare, Scene& scene, Image& image) {
+  for (int k = 0; k < batch; ++k) {
+    const FrameInfo info = scene.next();
+    bare.render(scene.m.get(), scene.d.get(), info, image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+}
+
+[[gnu::noinline]] void render_loop(Renderer& renderer, Scene& scene, Image& image) {
+  for (int k = 0; k < batch; ++k) {
+    renderer.render(scene.d.get(), scene.next(), image);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+}
+
+[[gnu::noinline]] void encode_loop(const std::vector<Image>& frames,
+                                   std::vector<unsigned char>& png) {
+  for (const Image& frame : frames) {
+    encode_png(frame, png);
+    benchmark::DoNotOptimize(png.data());
+  }
+}
+
+void BM_Bare(benchmark::State& state) {
+  Scene scene;
+  Bare bare(scene.m.get(), config(state));
+  Image image;
+  for (auto _ : state) bare_loop(bare, scene, image);
+  state.counters["frames"] =
+      benchmark::Counter(batch, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void BM_Full(benchmark::State& state) {
   Scene scene;
   const RenderConfig c = config(state);
@@ -107,47 +182,7 @@ void BM_Render(benchmark::State& state) {
   Scene scene;
   Renderer renderer(scene.m.get(), config(state), scene.decor());
   Image image;
-  for (auto _ : state) {
-    for (int k = 0; k < batch; ++k) {
-      renderer.render(scene.d.get(), scene.next(), image);
-      benchmark::DoNotOptimize(image.rgb.data());
-    }
-  }
-  state.counters["frames"] =
-      benchmark::Counter(batch, benchmark::Counter::kIsIterationInvariantRate);
-}
-
-void BM_Bare(benchmark::State& state) {
-  Scene scene;
-  const RenderConfig c = config(state);
-  GlContext context(scene.m.get(), c.width, c.height, 0, mjFONTSCALE_150);
-  mjvScene scn;
-  mjv_defaultScene(&scn);
-  mjv_makeScene(scene.m.get(), &scn, 1000);
-  scn.flags[mjRND_SHADOW] = 0;
-  scn.flags[mjRND_REFLECTION] = 0;
-  mjvOption option;
-  mjv_defaultOption(&option);
-  mjvCamera camera;
-  mjv_defaultCamera(&camera);
-  camera.distance = 4.0;  // as the follow camera
-  camera.elevation = -25.0;
-  Image image;
-  for (auto _ : state) {
-    for (int k = 0; k < batch; ++k) {
-      const FrameInfo info = scene.next();
-      camera.lookat[0] = info.p_WM.x();
-      camera.lookat[1] = info.p_WM.y();
-      camera.lookat[2] = 0.3;
-      camera.azimuth = info.theta * 180.0 / 3.141592653589793 + 115.0;
-      mjv_updateScene(scene.m.get(), scene.d.get(), &option, nullptr, &camera, mjCAT_ALL,
-                      &scn);
-      mjr_render(context.viewport(), &scn, context.con());
-      context.read_pixels(image);
-      benchmark::DoNotOptimize(image.rgb.data());
-    }
-  }
-  mjv_freeScene(&scn);
+  for (auto _ : state) render_loop(renderer, scene, image);
   state.counters["frames"] =
       benchmark::Counter(batch, benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -162,7 +197,48 @@ SKIDPAD_RENDER_BENCH(BM_Bare);
 SKIDPAD_RENDER_BENCH(BM_Render);
 SKIDPAD_RENDER_BENCH(BM_Full);
 
+// One timed loop, once, after a batch that warms llvmpipe up (its shaders are compiled on
+// first use): `bare/W/H` (BM_Bare's), `render/W/H` (BM_Render's) or `encode/W/H` (the PNG
+// encoding that BM_Full's writer thread does, here on the calling thread, of a batch the
+// Renderer drew).
+int run_once(const std::string& which) {
+  RenderConfig c;
+  char name[16] = {};
+  if (std::sscanf(which.c_str(), "%15[a-z]/%d/%d", name, &c.width, &c.height) != 3)
+    throw std::invalid_argument("not <loop>/<width>/<height>: " + which);
+  const std::string loop = name;
+  Scene scene;
+  Image image;
+  if (loop == "bare") {
+    Bare bare(scene.m.get(), c);
+    for (int k = 0; k < batch; ++k) bare.render(scene.m.get(), scene.d.get(), scene.next(), image);
+    bare_loop(bare, scene, image);
+    return 0;
+  }
+  if (loop != "render" && loop != "encode") throw std::invalid_argument("no loop " + loop);
+  Renderer renderer(scene.m.get(), c, scene.decor());
+  std::vector<Image> frames;
+  for (int k = 0; k < batch; ++k) {
+    renderer.render(scene.d.get(), scene.next(), image);
+    frames.push_back(image);
+  }
+  if (loop == "render") {
+    render_loop(renderer, scene, image);
+  } else {
+    std::vector<unsigned char> png;
+    encode_loop(frames, png);
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace skidpad
 
-BENCHMARK_MAIN();
+// `render_bench --loop=bare|render|encode/<width>/<height>` runs that loop once (a batch of
+// 30 frames); its instruction count, which the machine's load does not move, is the
+// "summary:" line of the callgrind.out.* of `LP_NUM_THREADS=0 valgrind --tool=callgrind
+// --collect-atstart=no --toggle-collect='*_loop*' <this> --loop=render/640/480`
+// (LP_NUM_THREADS=0: llvmpipe rasterizes on the calling thread, so it is counted).
+int main(int argc, char** argv) {
+  return skidpad::bench::loop_main(argc, argv, "render_bench", skidpad::run_once);
+}
