@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -174,6 +175,46 @@ TEST_F(RendererTest, IceIsTintedBlueAndGripBrown) {
   EXPECT_GT(to_ice.mean_after.z(), to_ice.mean_after.x() + 40.0) << to_ice.mean_after.transpose();
   EXPECT_GT(to_grip.mean_after.x(), to_grip.mean_after.z() + 40.0)
       << to_grip.mean_after.transpose();
+}
+
+// A patch outside the view is left out of the scene (it would cost llvmpipe its vertices);
+// the follow camera pans towards one until it comes in. Were the frustum test too eager,
+// the patch would first show well inside the frame: it must first touch the frame's border.
+TEST_F(RendererTest, PatchLeftOutOfViewFirstShowsAtTheBorder) {
+  config_.follow_tau = 0.0;  // the camera keeps up with the robot
+  FrictionPatch ice;
+  ice.shape = PatchShape::disc;
+  ice.radius = 0.4;
+  ice.mu = 0.05;
+  const double azimuth = std::numbers::pi / 2.0 + 25.0 * std::numbers::pi / 180.0;  // [rad]
+  const Eigen::Vector2d forward(std::cos(azimuth), std::sin(azimuth));  // the view, world
+  const Eigen::Vector2d right(forward.y(), -forward.x());
+  ice.x = 3.0 * forward.x() + 6.0 * right.x();  // 6 m right of the view's axis [m]
+  ice.y = 3.0 * forward.y() + 6.0 * right.y();
+  Renderer with(m_.get(), config_, decor({ice})), without(m_.get(), config_, decor());
+  Image a, b;
+  int first = -1;  // the first step at which the patch shows
+  for (int k = 0; k <= 240; ++k) {
+    const FrameInfo info = place(0.01 * k, 0.015 * k * right, 0.0);  // 1.5 cm a step
+    with.render(d_.get(), info, a);
+    without.render(d_.get(), info, b);
+    if (a.rgb == b.rgb) {
+      ASSERT_EQ(first, -1) << "the patch vanished again at step " << k;
+      continue;
+    }
+    if (first >= 0) continue;
+    first = k;
+    int inner = 0;  // the changed pixel furthest from the border [px]
+    for (int y = 0; y < a.height; ++y) {
+      for (int x = 0; x < a.width; ++x) {
+        if (!std::equal(a.row(y) + 3 * x, a.row(y) + 3 * x + 3, b.row(y) + 3 * x)) {
+          inner = std::max(inner, std::min({x, a.width - 1 - x, y, a.height - 1 - y}));
+        }
+      }
+    }
+    EXPECT_LE(inner, 3) << "step " << k;
+  }
+  EXPECT_GT(first, 0) << "the patch must start outside the view";
 }
 
 TEST_F(RendererTest, PathTrailAndMarkerAreDrawn) {

@@ -1,5 +1,6 @@
 #include "skidpad/render/renderer.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -223,12 +224,46 @@ void Renderer::add_patch(const FrictionPatch& p, double z) {
   }
 }
 
+bool Renderer::may_show(const Eigen::Vector3d& centre, double radius) const {
+  // Without shadows or reflections a geom outside the view frustum leaves no pixel.
+  if (scene_->flags[mjRND_SHADOW] || scene_->flags[mjRND_REFLECTION]) return true;
+  const mjvGLCamera cam = mjv_averageCamera(&scene_->camera[0], &scene_->camera[1]);
+  const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
+  const Eigen::Vector3d forward(cam.forward[0], cam.forward[1], cam.forward[2]);
+  const Eigen::Vector3d up(cam.up[0], cam.up[1], cam.up[2]);
+  const Eigen::Vector3d v = centre - pos;  // [m], world
+  const double x = v.dot(forward.cross(up)), y = v.dot(up), z = v.dot(forward);  // [m], eye
+  // mjr_render's glFrustum: the near plane's rectangle, its width from the viewport's aspect
+  // (widened here by 1 %, and the sphere by 1 cm, so that rounding never drops a pixel).
+  const double near = cam.frustum_near;
+  const double half_width = 0.505 * (cam.frustum_top - cam.frustum_bottom) * config_.width /
+                            config_.height;
+  const double r = radius + 0.01;
+  // How far the centre lies beyond the side plane through the eye and the near plane's edge
+  // `edge` along the axis of coordinate `a` (positive: outside).
+  const auto beyond = [&](double a, double edge) {
+    return (a * near - edge * z) / std::hypot(near, edge);
+  };
+  return z > near - r && z < cam.frustum_far + r &&
+         beyond(x, cam.frustum_center + half_width) < r &&
+         beyond(-x, half_width - cam.frustum_center) < r &&
+         beyond(y, cam.frustum_top) < r && beyond(-y, -cam.frustum_bottom) < r;
+}
+
 void Renderer::add_decor(const FrameInfo& info) {
   for (std::size_t i = 0; i < patches_.size(); ++i) {
-    add_patch(patches_[i], patch_half_height + static_cast<double>(i) * patch_z_step);
+    const FrictionPatch& p = patches_[i];
+    const double z = patch_half_height + static_cast<double>(i) * patch_z_step;  // [m]
+    const double reach = p.shape == PatchShape::disc
+                             ? p.radius
+                             : 0.5 * std::hypot(p.width, p.length);  // from the centre [m]
+    if (may_show({p.x, p.y, z}, std::hypot(reach, patch_half_height))) add_patch(p, z);
   }
 
   // M_r: a pole with a ball on top, seen over the robot when it hides the ground point.
+  const double half_height = 0.5 * marker_height;  // [m]
+  if (!may_show({info.p_WMr.x(), info.p_WMr.y(), half_height}, half_height + marker_radius))
+    return;
   if (mjvGeom* g = add_geom(mjGEOM_CAPSULE, nullptr, nullptr, marker_rgba)) {
     mjv_makeConnector(g, mjGEOM_CAPSULE, pole_radius, info.p_WMr.x(), info.p_WMr.y(), 0.0,
                       info.p_WMr.x(), info.p_WMr.y(), marker_height);

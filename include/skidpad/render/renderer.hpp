@@ -84,6 +84,11 @@ class Renderer {
   };
 
   void update_camera(const FrameInfo& info);
+  // Whether a sphere (centre world frame, radius [m]) may show in the frame about to be drawn
+  // (false only when it lies wholly outside the camera's view and nothing casts shadows or
+  // reflects): a decor geom that cannot show is left out, as each costs llvmpipe ~0.2-1.5M
+  // instructions a frame however few pixels it covers.
+  bool may_show(const Eigen::Vector3d& centre, double radius) const;
   void add_decor(const FrameInfo& info);
   void add_patch(const FrictionPatch& p, double z);
   mjvGeom* add_geom(int type, const mjtNum size[3], const mjtNum pos[3], const float rgba[4]);
