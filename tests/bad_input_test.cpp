@@ -190,5 +190,22 @@ TEST_F(BadInput, EveryCaseExitsWithItsCodeAndOneLine) {
   EXPECT_GE(std::size(cases), 40u);
 }
 
+// A log.csv that cannot grow (a 100 KiB file size limit, so write() fails with EFBIG as on a
+// full disk) stops the run, whose log is written on a thread of its own, with exit 4, one
+// line naming the file, and nothing left under the output's name.
+TEST_F(BadInput, ALogThatCannotBeWrittenStopsTheRunAndLeavesNothing) {
+  const std::string cmd = "cd '" + dir_.string() + "' && sh -c 'trap \"\" XFSZ; ulimit -f 100; exec \"" +
+                          SKIDPAD_BINARY + "\" run " + scenario_path("paper-circle") +
+                          " --plant mujoco --set simulation.duration=30 --out result' >out.txt 2>err.txt";
+  const int raw = std::system(cmd.c_str());
+  const std::string err = slurp(dir_ / "err.txt");
+  EXPECT_EQ(WEXITSTATUS(raw), 4) << err;
+  EXPECT_NE(err.find("log.csv: write failed (File too large)"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(dir_ / "result"));
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".result"), std::string::npos) << e.path();
+}
+
 }  // namespace
 }  // namespace skidpad::test
