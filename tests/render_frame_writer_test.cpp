@@ -1,13 +1,19 @@
 #include "skidpad/render/frame_writer.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <set>
 #include <sstream>
+#include <string>
+#include <thread>
 
 #include "render_support.hpp"
 #include "skidpad/render/png_io.hpp"
@@ -63,6 +69,39 @@ TEST(FrameWriter, WritesNumberedFramesThatDecodeToWhatWasPushed) {
   for (int k = 0; k < 12; ++k) {
     EXPECT_EQ(read_png(dir.path() / "out" / names[k]).rgb, sent[k].rgb) << k;
   }
+}
+
+// The nice value of each of this process's threads (field 19 of /proc/self/task/*/stat).
+std::multiset<int> thread_nice_values() {
+  std::multiset<int> out;
+  for (const auto& task : fs::directory_iterator("/proc/self/task")) {
+    std::ifstream in(task.path() / "stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::istringstream fields(stat.substr(stat.rfind(')') + 2));  // after "pid (comm) "
+    std::string field;
+    for (int i = 3; i <= 19 && fields >> field; ++i) {
+    }
+    out.insert(std::stoi(field));
+  }
+  return out;
+}
+
+TEST(FrameWriter, WritesAtALowerPriorityThanTheRenderer) {
+  const ScratchDir dir;
+  const int own = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+  const int lower = std::min(19, own + FrameWriter::writer_nice);
+  const std::multiset<int> before = thread_nice_values();
+  std::ostringstream log;
+  FrameWriter writer(dir.path(), 8, 6, 30.0, false, log);
+  Image frame;
+  frame.resize(8, 6);
+  writer.push(frame);
+  while (writer.written() < 1) std::this_thread::yield();  // the thread is at work
+  const std::multiset<int> during = thread_nice_values();
+  EXPECT_EQ(during.count(lower), before.count(lower) + 1);
+  EXPECT_EQ(getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())), own)
+      << "the calling thread keeps its priority";
+  writer.finish();
 }
 
 TEST(FrameWriter, ReplacesWhatAnEarlierRenderLeft) {

@@ -1,8 +1,11 @@
 #include "skidpad/render/frame_writer.hpp"
 
 #include <pthread.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -127,6 +130,11 @@ void FrameWriter::run() {
   sigemptyset(&pipe_signal);
   sigaddset(&pipe_signal, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
+  // On Linux a thread's own nice value (clamped to 19); a failure only leaves it as it was.
+  const auto self = static_cast<id_t>(gettid());
+  errno = 0;
+  const int nice = getpriority(PRIO_PROCESS, self);
+  if (errno == 0) setpriority(PRIO_PROCESS, self, nice + writer_nice);
 
   std::unique_lock lock(mutex_);
   while (true) {

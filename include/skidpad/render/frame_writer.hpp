@@ -31,6 +31,11 @@ class RenderWriteError : public std::runtime_error {
 class FrameWriter {
  public:
   static constexpr std::size_t queue_capacity = 4;  // frames waiting to be written
+  // How far the writing thread's nice value lies above the renderer's: llvmpipe's rasterizing
+  // threads, which set the frame rate, take a core first and the PNG encoding fills the time
+  // they leave idle (README "Benchmarks"). Beside CPU-bound threads of the same session or
+  // cgroup it gets a third of their share.
+  static constexpr int writer_nice = 5;
 
   // Creates `dir` and removes what an earlier render left there (frame_*.png,
   // tracking.mp4 and their temporaries; nothing else). With `video`, looks for ffmpeg on
