@@ -66,11 +66,12 @@ double high_frequency_power(const std::vector<double>& x, double te, double cuto
 // wheel torques: its zero-phase filter runs backwards from the end), those four columns
 // (w~1, w~2, tau_left, tau_right, 32 bytes a sample) in memory up to `spill_block` samples
 // each and beyond in an unlinked temporary file (TMPDIR), written and read back a block at
-// a time: at most about 7 blocks of 8 bytes a sample (3.5 MB at the default) whatever the
-// duration, and the numbers do not depend on the block size (tests/metrics_test.cpp).
+// a time: at most about 7 blocks of 8 bytes a sample (0.46 MB at the default, 82 s of
+// samples at te = 0.01 s) whatever the duration, and the numbers do not depend on the block
+// size (tests/metrics_test.cpp).
 class MetricsAccumulator final : public LogSink {
  public:
-  static constexpr std::size_t default_spill_block = 65536;  // samples
+  static constexpr std::size_t default_spill_block = 8192;  // samples
   MetricsAccumulator(const MetricsConfig& config, double te,
                      std::size_t spill_block = default_spill_block);
   ~MetricsAccumulator() override;
