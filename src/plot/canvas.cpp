@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 
@@ -23,6 +24,19 @@ int ceil_int(double v) {
 }
 
 }  // namespace
+
+Rgb rgb_from_hex(const char* hex) {
+  const unsigned long v = std::strtoul(hex + 1, nullptr, 16);
+  return {static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 8),
+          static_cast<unsigned char>(v)};
+}
+
+Rgb mix(Rgb a, Rgb b, double f) {
+  const auto channel = [f](unsigned char from, unsigned char to) {
+    return static_cast<unsigned char>(std::lround(from + (to - from) * f));
+  };
+  return {channel(a.r, b.r), channel(a.g, b.g), channel(a.b, b.b)};
+}
 
 void detail::Unmap::operator()(unsigned char* p) const { ::munmap(p, bytes); }
 

@@ -56,6 +56,9 @@ PixelBox plot_box(PixelBox cell, int left, int key_width) {
   return {cell.x0 + left, cell.y0 + 30, cell.x1 - key_width - 8, cell.y1 - 46};
 }
 
+// A y value in the axis's units: its decimal log on a log axis (none for v <= 0).
+double axis_value(bool log, double v) { return log ? (v > 0.0 ? std::log10(v) : NAN) : v; }
+
 // Where a panel goes: its cell, its plot box, its axes (y in decades on a log scale) and
 // their ticks.
 struct Layout {
@@ -65,16 +68,11 @@ struct Layout {
   std::vector<Tick> x_ticks, y_ticks;
 
   double px(double v) const { return box.x0 + (v - x.lo) / (x.hi - x.lo) * (box.x1 - box.x0); }
-  double py(double v) const {
-    if (log_y) v = v > 0.0 ? std::log10(v) : NAN;
-    return box.y1 - (v - y.lo) / (y.hi - y.lo) * (box.y1 - box.y0);
-  }
+  double py(double v) const { return y_px(axis_value(log_y, v)); }
+  double y_px(double a) const { return box.y1 - (a - y.lo) / (y.hi - y.lo) * (box.y1 - box.y0); }
   // Tick positions are in axis units (decades on a log axis).
   int column(double t) const { return std::clamp(static_cast<int>(std::floor(px(t))), box.x0, box.x1 - 1); }
-  int row(double t) const {
-    const double v = box.y1 - (t - y.lo) / (y.hi - y.lo) * (box.y1 - box.y0);
-    return std::clamp(static_cast<int>(std::floor(v)), box.y0, box.y1 - 1);
-  }
+  int row(double t) const { return std::clamp(static_cast<int>(std::floor(y_px(t))), box.y0, box.y1 - 1); }
 };
 
 // The panel's axes in `box`: fixed ones as given, else the data's range widened to round
@@ -84,16 +82,15 @@ Layout layout(const Panel& p, PixelBox cell, PixelBox box) {
   Layout l;
   l.cell = cell, l.box = box, l.log_y = p.log_y;
   const int w = box.x1 - box.x0, h = box.y1 - box.y0;
-  const auto to_axis = [&](double v) { return p.log_y ? (v > 0.0 ? std::log10(v) : NAN) : v; };
   Range rx, ry;
   for (const Series& s : p.series)
     for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
       rx.add(s.x[k]);
       if (!p.x_range || (s.x[k] >= p.x_range->first && s.x[k] <= p.x_range->second))
-        ry.add(to_axis(s.y[k]));
+        ry.add(axis_value(p.log_y, s.y[k]));
     }
   for (const Cell& c : p.cells) rx.add(c.x0), rx.add(c.x1), ry.add(c.y0), ry.add(c.y1);
-  if (p.y_floor) ry.lo = std::max(ry.lo, to_axis(*p.y_floor)), ry.hi = std::max(ry.hi, ry.lo);
+  if (p.y_floor) ry.lo = std::max(ry.lo, axis_value(p.log_y, *p.y_floor)), ry.hi = std::max(ry.hi, ry.lo);
   if (p.x_range) {
     l.x = {p.x_range->first, p.x_range->second,
            nice_axis(p.x_range->first, p.x_range->second, std::max(2, w / 60)).step};
@@ -118,7 +115,7 @@ Layout layout(const Panel& p, PixelBox cell, PixelBox box) {
 
 // Whether the rule's value is on its axis (a rule beyond it is not drawn, nor its label).
 bool inside(const Layout& l, const Rule& r) {
-  const double v = r.vertical ? r.at : l.log_y ? (r.at > 0.0 ? std::log10(r.at) : NAN) : r.at;
+  const double v = r.vertical ? r.at : axis_value(l.log_y, r.at);
   const Axis& a = r.vertical ? l.x : l.y;
   return v >= a.lo && v <= a.hi;
 }
@@ -240,14 +237,9 @@ void draw_key(Canvas& canvas, const Font& font, const std::vector<KeyEntry>& ent
 // The colour bar in [x, x + bar_width) over the box's height, its tick labels and label
 // right of it.
 void draw_colour_bar(Canvas& canvas, const Font& font, const ColourBar& bar, int x, int y0, int y1) {
-  const auto mix = [](unsigned char a, unsigned char b, double f) {
-    return static_cast<unsigned char>(std::lround(a + (b - a) * f));
-  };
   for (int y = y0; y < y1; ++y) {
     const double f = static_cast<double>(y1 - 1 - y) / std::max(1, y1 - y0 - 1);
-    canvas.fill({x, y, x + bar_width, y + 1},
-                {mix(bar.low.r, bar.high.r, f), mix(bar.low.g, bar.high.g, f),
-                 mix(bar.low.b, bar.high.b, f)});
+    canvas.fill({x, y, x + bar_width, y + 1}, mix(bar.low, bar.high, f));
   }
   const Axis a = nice_axis(bar.lo, bar.hi, std::max(2, (y1 - y0) / 45));
   int widest = 0;

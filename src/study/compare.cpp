@@ -220,9 +220,7 @@ Chart compare_figure_chart(const std::vector<CompareRow>& rows,
       Series& s = p.series.emplace_back();
       if (key) s.title = rows[i].controller;
       s.x = curves[i].t, s.y = curves[i].*y;
-      const unsigned long hex = std::stoul(colours[i % std::size(colours)] + 1, nullptr, 16);
-      s.colour = Rgb{static_cast<unsigned char>(hex >> 16), static_cast<unsigned char>(hex >> 8),
-                     static_cast<unsigned char>(hex)};
+      s.colour = rgb_from_hex(colours[i % std::size(colours)]);
     }
     return p;
   };

@@ -170,11 +170,6 @@ Chart basin_figure_chart(const Basin& basin) {
       if (c.status == Status::ok && c.convergence_time) t_max = std::max(t_max, *c.convergence_time);
   if (t_max <= 0.0) t_max = 1.0;
   const Rgb fast{199, 233, 192}, slow{0, 68, 27};  // '#c7e9c0' to '#00441b'
-  const auto hex = [](const char* c) {
-    const unsigned long v = std::stoul(c + 1, nullptr, 16);
-    return Rgb{static_cast<unsigned char>(v >> 16), static_cast<unsigned char>(v >> 8),
-               static_cast<unsigned char>(v)};
-  };
   Chart c;
   c.title = "basin of attraction: a cell per start, green converges (darker: later), other "
             "colours say why not";
@@ -186,20 +181,16 @@ Chart basin_figure_chart(const Basin& basin) {
     p.y_range = {-0.5, static_cast<double>(basin.y.values.size()) - 0.5};
     p.x_ticks = index_ticks(basin.x.values), p.y_ticks = index_ticks(basin.y.values);
     for (const BasinCell& cell : bp.cells) {
-      Rgb colour = hex(basin_colours[std::max(0, static_cast<int>(cell.status) - 1) % 4]);
-      if (cell.status == Status::ok) {
-        const double f = std::clamp(cell.convergence_time.value_or(0.0) / t_max, 0.0, 1.0);
-        const auto mix = [f](unsigned char a, unsigned char b) {
-          return static_cast<unsigned char>(std::lround(a + (b - a) * f));
-        };
-        colour = {mix(fast.r, slow.r), mix(fast.g, slow.g), mix(fast.b, slow.b)};
-      }
+      const Rgb colour =
+          cell.status == Status::ok
+              ? mix(fast, slow, std::clamp(cell.convergence_time.value_or(0.0) / t_max, 0.0, 1.0))
+              : rgb_from_hex(basin_colours[static_cast<int>(cell.status) - 1]);
       const double x = static_cast<double>(cell.x), y = static_cast<double>(cell.y);
       p.cells.push_back({x - 0.5, y - 0.5, x + 0.5, y + 0.5, colour});
     }
-    p.swatches.emplace_back("ok", hex("#41ab5d"));
+    p.swatches.emplace_back("ok", rgb_from_hex("#41ab5d"));
     for (int st = 0; st < 4; ++st)
-      p.swatches.emplace_back(status_name(static_cast<Status>(st + 1)), hex(basin_colours[st]));
+      p.swatches.emplace_back(status_name(static_cast<Status>(st + 1)), rgb_from_hex(basin_colours[st]));
     p.colour_bar = ColourBar{0.0, t_max, fast, slow, "convergence time [s]"};
   }
   return c;

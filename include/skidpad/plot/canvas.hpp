@@ -18,6 +18,11 @@ struct Rgb {
   unsigned char r = 0, g = 0, b = 0;
 };
 
+// "#rrggbb" as a colour.
+Rgb rgb_from_hex(const char* hex);
+// The colour a fraction f (0 to 1) of the way from a to b, each channel rounded.
+Rgb mix(Rgb a, Rgb b, double f);
+
 struct PixelPoint {
   double x = 0.0, y = 0.0;  // [px]
 };
