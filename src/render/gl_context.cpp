@@ -37,6 +37,12 @@ struct OsMesa {
   decltype(&::glBegin) Begin;
   decltype(&::glVertex3fv) Vertex3fv;
   decltype(&::glEnd) End;
+  decltype(&::glGenLists) GenLists;
+  decltype(&::glCallList) CallList;
+  decltype(&::glNewList) NewList;
+  decltype(&::glEndList) EndList;
+  decltype(&::glNormal3d) Normal3d;
+  decltype(&::glVertex3d) Vertex3d;
 };
 
 // Throws std::runtime_error when the library or one of the functions is missing.
@@ -69,6 +75,12 @@ const OsMesa& osmesa() {
     get(a.Begin, "glBegin");
     get(a.Vertex3fv, "glVertex3fv");
     get(a.End, "glEnd");
+    get(a.GenLists, "glGenLists");
+    get(a.CallList, "glCallList");
+    get(a.NewList, "glNewList");
+    get(a.EndList, "glEndList");
+    get(a.Normal3d, "glNormal3d");
+    get(a.Vertex3d, "glVertex3d");
     return a;
   }();
   return api;
@@ -172,6 +184,37 @@ void GlContext::draw_lines(std::span<const LineBatch> batches, bool shadows) con
   }
   gl.PopAttrib();
   gl.ActiveTexture(GL_TEXTURE0);
+}
+
+unsigned GlContext::gen_lists(int count) {
+  const unsigned first = osmesa().GenLists(count);
+  if (first == 0) throw std::runtime_error("render: glGenLists failed");
+  return first;
+}
+
+void GlContext::compile_calls(unsigned list, unsigned first, int count) const {
+  const OsMesa& gl = osmesa();
+  gl.NewList(list, GL_COMPILE);
+  for (int i = 0; i < count; ++i) gl.CallList(first + static_cast<unsigned>(i));
+  gl.EndList();
+}
+
+void GlContext::compile_plane_column(unsigned list, double x0, double x1,
+                                     std::span<const double> y) const {
+  const OsMesa& gl = osmesa();
+  gl.NewList(list, GL_COMPILE);
+  if (y.size() >= 2) {
+    gl.Begin(GL_QUADS);
+    gl.Normal3d(0.0, 0.0, 1.0);
+    for (std::size_t j = 0; j + 1 < y.size(); ++j) {
+      gl.Vertex3d(x0, y[j], 0.0);
+      gl.Vertex3d(x1, y[j], 0.0);
+      gl.Vertex3d(x1, y[j + 1], 0.0);
+      gl.Vertex3d(x0, y[j + 1], 0.0);
+    }
+    gl.End();
+  }
+  gl.EndList();
 }
 
 void GlContext::read_pixels(Image& image) const {

@@ -133,6 +133,8 @@ Renderer::Renderer(const mjModel* m, const RenderConfig& config, SceneDecor deco
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   camera_.type = mjCAMERA_FREE;
+
+  if (!pretty) plane_culler_.emplace(m, context_);  // at fast quality, the floor in view only
 }
 
 Renderer::~Renderer() = default;
@@ -224,45 +226,26 @@ void Renderer::add_patch(const FrictionPatch& p, double z) {
   }
 }
 
-bool Renderer::may_show(const Eigen::Vector3d& centre, double radius) const {
-  // Without shadows or reflections a geom outside the view frustum leaves no pixel.
-  if (scene_->flags[mjRND_SHADOW] || scene_->flags[mjRND_REFLECTION]) return true;
-  const mjvGLCamera cam = mjv_averageCamera(&scene_->camera[0], &scene_->camera[1]);
-  const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
-  const Eigen::Vector3d forward(cam.forward[0], cam.forward[1], cam.forward[2]);
-  const Eigen::Vector3d up(cam.up[0], cam.up[1], cam.up[2]);
-  const Eigen::Vector3d v = centre - pos;  // [m], world
-  const double x = v.dot(forward.cross(up)), y = v.dot(up), z = v.dot(forward);  // [m], eye
-  // mjr_render's glFrustum: the near plane's rectangle, its width from the viewport's aspect
-  // (widened here by 1 %, and the sphere by 1 cm, so that rounding never drops a pixel).
-  const double near = cam.frustum_near;
-  const double half_width = 0.505 * (cam.frustum_top - cam.frustum_bottom) * config_.width /
-                            config_.height;
-  const double r = radius + 0.01;
-  // How far the centre lies beyond the side plane through the eye and the near plane's edge
-  // `edge` along the axis of coordinate `a` (positive: outside).
-  const auto beyond = [&](double a, double edge) {
-    return (a * near - edge * z) / std::hypot(near, edge);
-  };
-  return z > near - r && z < cam.frustum_far + r &&
-         beyond(x, cam.frustum_center + half_width) < r &&
-         beyond(-x, half_width - cam.frustum_center) < r &&
-         beyond(y, cam.frustum_top) < r && beyond(-y, -cam.frustum_bottom) < r;
+bool Renderer::may_show(const Frustum& view, const Eigen::Vector3d& centre, double radius) const {
+  // With shadows or reflections a geom outside the view can still change pixels.
+  return scene_->flags[mjRND_SHADOW] || scene_->flags[mjRND_REFLECTION] ||
+         view.may_contain(centre, radius);
 }
 
-void Renderer::add_decor(const FrameInfo& info) {
+void Renderer::add_decor(const Frustum& view, const FrameInfo& info) {
   for (std::size_t i = 0; i < patches_.size(); ++i) {
     const FrictionPatch& p = patches_[i];
     const double z = patch_half_height + static_cast<double>(i) * patch_z_step;  // [m]
     const double reach = p.shape == PatchShape::disc
                              ? p.radius
                              : 0.5 * std::hypot(p.width, p.length);  // from the centre [m]
-    if (may_show({p.x, p.y, z}, std::hypot(reach, patch_half_height))) add_patch(p, z);
+    if (may_show(view, {p.x, p.y, z}, std::hypot(reach, patch_half_height))) add_patch(p, z);
   }
 
   // M_r: a pole with a ball on top, seen over the robot when it hides the ground point.
   const double half_height = 0.5 * marker_height;  // [m]
-  if (!may_show({info.p_WMr.x(), info.p_WMr.y(), half_height}, half_height + marker_radius))
+  if (!may_show(view, {info.p_WMr.x(), info.p_WMr.y(), half_height},
+                half_height + marker_radius))
     return;
   if (mjvGeom* g = add_geom(mjGEOM_CAPSULE, nullptr, nullptr, marker_rgba)) {
     mjv_makeConnector(g, mjGEOM_CAPSULE, pole_radius, info.p_WMr.x(), info.p_WMr.y(), 0.0,
@@ -330,7 +313,9 @@ void Renderer::render(const mjData* d, const FrameInfo& info, Image& out) {
       if (scene_->lights[i].headlight) std::fill_n(scene_->lights[i].specular, 3, 0.0f);
     }
   }
-  add_decor(info);
+  const Frustum view(*scene_, config_.width, config_.height);
+  add_decor(view, info);
+  if (plane_culler_) plane_culler_->cull(*scene_, view);
 
   const mjrRect viewport = context_.viewport();
   mjr_render(viewport, scene_.get(), context_.con());

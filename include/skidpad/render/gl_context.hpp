@@ -46,6 +46,16 @@ class GlContext {
   // keeps about 10 KB a draw for the frame.
   void draw_lines(std::span<const LineBatch> batches, bool shadows) const;
 
+  // Display lists of skidpad's own (freed with the context): `count` new names from the
+  // returned one on. Throws std::runtime_error if OpenGL has none left.
+  unsigned gen_lists(int count);
+  // Compiles `list` anew as calls of the lists first .. first + count - 1.
+  void compile_calls(unsigned list, unsigned first, int count) const;
+  // Compiles `list` anew with the quads of one column of a plane's grid as mjr_makeContext
+  // draws a plane: GL_QUADS of normal +z, corners (x0 y_j) (x1 y_j) (x1 y_j+1) (x0 y_j+1) at
+  // z = 0 for consecutive edges y_j of `y` (plane frame [m]); empty for fewer than two.
+  void compile_plane_column(unsigned list, double x0, double x1, std::span<const double> y) const;
+
   const mjrContext* con() const { return con_.get(); }
   mjrRect viewport() const { return {0, 0, width_, height_}; }
   int width() const { return width_; }    // [px]

@@ -15,6 +15,7 @@
 
 #include "skidpad/core/reference.hpp"
 #include "skidpad/mujoco/mujoco_config.hpp"
+#include "skidpad/render/culling.hpp"
 #include "skidpad/render/gl_context.hpp"
 #include "skidpad/render/image.hpp"
 #include "skidpad/render/polyline.hpp"
@@ -85,11 +86,11 @@ class Renderer {
 
   void update_camera(const FrameInfo& info);
   // Whether a sphere (centre world frame, radius [m]) may show in the frame about to be drawn
-  // (false only when it lies wholly outside the camera's view and nothing casts shadows or
-  // reflects): a decor geom that cannot show is left out, as each costs llvmpipe ~0.2-1.5M
-  // instructions a frame however few pixels it covers.
-  bool may_show(const Eigen::Vector3d& centre, double radius) const;
-  void add_decor(const FrameInfo& info);
+  // (false only when it lies wholly outside `view` and nothing casts shadows or reflects): a
+  // decor geom that cannot show is left out, as each costs llvmpipe ~0.2-1.5M instructions a
+  // frame however few pixels it covers.
+  bool may_show(const Frustum& view, const Eigen::Vector3d& centre, double radius) const;
+  void add_decor(const Frustum& view, const FrameInfo& info);
   void add_patch(const FrictionPatch& p, double z);
   mjvGeom* add_geom(int type, const mjtNum size[3], const mjtNum pos[3], const float rgba[4]);
   // The path and trail, as three batches of lines over mjr_render's frame, not a MuJoCo
@@ -118,6 +119,8 @@ class Renderer {
   double heading_ = 0.0;                         // follow camera's filtered heading [rad]
   Trail trail_;  // past positions of M, world frame [m]
   std::array<LineBatch, 3> lines_;  // the path behind M_r, ahead of it, the trail
+
+  std::optional<PlaneCuller> plane_culler_;  // at fast quality
 };
 
 }  // namespace skidpad
