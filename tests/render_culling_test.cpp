@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "render_support.hpp"
@@ -160,16 +162,18 @@ void expect_conservative(const mjModel* m, unsigned seed) {
     Eigen::Matrix3d mat;
     for (int i = 0; i < 9; ++i) mat(i / 3, i % 3) = plane.mat[i];
     const mjvGLCamera c = mjv_averageCamera(&view.scn->camera[0], &view.scn->camera[1]);
-    for (int k = 0; k < 2000; ++k) {  // rays through random pixels, cut with the plane
-      const Eigen::Vector3d a = pixel_point(*view.scn, 640.0 / 480.0, u01(rng), u01(rng), c.frustum_near);
-      const Eigen::Vector3d b = pixel_point(*view.scn, 640.0 / 480.0, u01(rng), u01(rng), 0.0);
-      const Eigen::Vector3d dir = (a - b).normalized();  // from the eye (b) through the pixel
-      const Eigen::Vector3d normal = mat.col(2);
+    const Eigen::Vector3d eye(c.pos[0], c.pos[1], c.pos[2]);
+    const Eigen::Vector3d forward =
+        Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]).normalized();
+    const Eigen::Vector3d normal = mat.col(2);
+    for (int k = 0; k < 2000; ++k) {  // rays from the eye through random pixels, cut with the plane
+      const Eigen::Vector3d dir =
+          (pixel_point(*view.scn, 640.0 / 480.0, u01(rng), u01(rng), c.frustum_near) - eye)
+              .normalized();
       if (std::abs(dir.dot(normal)) < 1e-9) continue;
-      const double t = (pos - b).dot(normal) / dir.dot(normal);
-      const Eigen::Vector3d hit = b + t * dir;
-      const Eigen::Vector3d f = Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]);
-      const double depth = (hit - b).dot(f.normalized());
+      const double t = (pos - eye).dot(normal) / dir.dot(normal);
+      const Eigen::Vector3d hit = eye + t * dir;
+      const double depth = (hit - eye).dot(forward);
       if (t <= 0.0 || depth < c.frustum_near || depth > c.frustum_far) continue;
       const Eigen::Vector3d local = mat.transpose() * (hit - pos);
       const auto i = std::upper_bound(grid.x.begin(), grid.x.end(), local.x()) - grid.x.begin() - 1;

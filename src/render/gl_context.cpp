@@ -186,7 +186,7 @@ void GlContext::draw_lines(std::span<const LineBatch> batches, bool shadows) con
   gl.ActiveTexture(GL_TEXTURE0);
 }
 
-unsigned GlContext::gen_lists(int count) {
+unsigned GlContext::gen_lists(int count) const {
   const unsigned first = osmesa().GenLists(count);
   if (first == 0) throw std::runtime_error("render: glGenLists failed");
   return first;

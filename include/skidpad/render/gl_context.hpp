@@ -48,7 +48,7 @@ class GlContext {
 
   // Display lists of skidpad's own (freed with the context): `count` new names from the
   // returned one on. Throws std::runtime_error if OpenGL has none left.
-  unsigned gen_lists(int count);
+  unsigned gen_lists(int count) const;
   // Compiles `list` anew as calls of the lists first .. first + count - 1.
   void compile_calls(unsigned list, unsigned first, int count) const;
   // Compiles `list` anew with the quads of one column of a plane's grid as mjr_makeContext
